@@ -1,0 +1,1 @@
+"""Benchmarks that need ../shared data (run as modules: python -m benchmarks.NAME)."""

@@ -1,0 +1,188 @@
+"""The standard muscle rig, placed by landmarks: prints a scene's ``muscles:`` section for a head.
+
+Run ``python -m benchmarks.muscle_rig --scale S [--skin a,b] [--lids a,b] [--eyes R,L] [--jaw-rigid a,b]``.
+Muscles are written for the person's right side from landmark names plus offsets in centimetres (times
+``--scale``: 1 for a head in cm, 0.1 for decimetres); the left side is the mirror (x → −x, names _R → _L).
+The names match data/facs.yaml. Scenes keep the printed YAML, so they can be tuned by hand afterwards; this
+script is where the placement tuned on ICT-FaceKit (benchmarks/ict_fidelity.py) is recorded.
+"""
+
+from __future__ import annotations
+
+import argparse
+from typing import Any
+
+Spec = dict[str, Any]
+
+
+def at(name: str, dx: float = 0.0, dy: float = 0.0, dz: float = 0.0) -> Spec:
+    return {"at": name, "offset": [dx, dy, dz]}
+
+
+# Right side only; lengths in cm (scaled). "width"/"height"/"depth"/"protrude" are lengths too.
+SIDED: list[Spec] = [
+    {"name": "frontalis_inner_R", "type": "sheet", "fibres": 4,
+     "attachments": [at("forehead_center", -0.4, 3.0, -1.5), at("forehead_center", -2.6, 3.0, -1.8)],
+     "insertions": [at("brow_R_inner", 0.7, 0.0, 0.0), at("brow_R_inner", -1.4, 0.2, -0.2)],
+     "angle": 22, "falloff_start": 1.0, "falloff_end": 1.45, "strength": 0.09, "slide": True},
+    {"name": "frontalis_outer_R", "type": "sheet", "fibres": 4,
+     "attachments": [at("forehead_center", -2.6, 3.0, -1.8), at("forehead_center", -5.0, 2.5, -3.5)],
+     "insertions": [at("brow_R_mid", 0.0, 0.0, 0.0), at("brow_R_outer", 0.0, 0.0, 0.0)],
+     "angle": 22, "falloff_start": 1.0, "falloff_end": 1.45, "strength": 0.13, "slide": True},
+    {"name": "corrugator_R", "type": "linear",
+     "attachment": at("glabella", -0.6, -0.9, -0.4), "insertion": at("brow_R_mid", 0.3, 0.0, 0.0),
+     "angle": 35, "strength": 0.22, "slide": True},
+    {"name": "orbicularis_oculi_R", "type": "sphincter",
+     "center": at("eye_R_center", 0.0, 0.6, 1.6), "width": 6.0, "height": 6.0, "depth": 3.0,
+     "inner": 0.45, "strength": 0.14, "protrude": 0.1, "sector": [190.0, 350.0]},
+    {"name": "levator_nasi_R", "type": "linear",
+     "attachment": at("eye_R_inner", 0.4, 0.8, 0.4), "insertion": at("nostril_R", 0.0, -0.2, 0.2),
+     "angle": 30, "strength": 0.16, "slide": True},
+    {"name": "levator_labii_R", "type": "linear",
+     "attachment": at("eye_R_center", 1.0, -1.6, 1.2), "insertion": at("upper_lip_center", -1.1, 0.0, -0.2),
+     "angle": 28, "strength": 0.14, "slide": True},
+    {"name": "zygomatic_minor_R", "type": "linear",
+     "attachment": at("cheekbone_R", 0.0, 0.0, -0.5), "insertion": at("upper_lip_center", -1.7, -0.3, -0.5),
+     "angle": 25, "strength": 0.12, "slide": True},
+    {"name": "zygomatic_major_R", "type": "linear",
+     "attachment": at("zygomatic_origin_R", 0.0, 0.3, -0.8), "insertion": at("lip_corner_R", 0.0, 0.0, 0.0),
+     "angle": 32, "strength": 0.32},
+    {"name": "buccinator_R", "type": "linear",
+     "attachment": at("lip_corner_R", -2.4, 0.6, -3.0), "insertion": at("lip_corner_R", 0.0, 0.0, 0.0),
+     "angle": 35, "strength": 0.22},
+    {"name": "risorius_R", "type": "linear",
+     "attachment": at("lip_corner_R", -4.0, -1.5, -2.5), "insertion": at("lip_corner_R", 0.0, 0.0, 0.0),
+     "angle": 35, "strength": 0.2},
+    {"name": "depressor_anguli_R", "type": "linear",
+     "attachment": at("chin", -2.4, 0.2, -1.2), "insertion": at("lip_corner_R", 0.0, 0.0, 0.0),
+     "angle": 32, "strength": 0.18, "slide": True},
+    {"name": "depressor_labii_R", "type": "linear",
+     "attachment": at("chin", -1.3, -0.3, -0.6), "insertion": at("lower_lip_center", -0.9, 0.0, -0.1),
+     "angle": 30, "strength": 0.16, "slide": True},
+    {"name": "lid_upper_R", "type": "eyelid", "center": "eye_R_center", "lid": "lid_R_upper",
+     "closed_at": at("lid_R_lower", 0.0, 0.1, 0.0), "radius": "eye_radius", "range": [-0.4, 1.0],
+     "margin": 4.0, "hold": 12.0, "reach": 45.0, "shell": 2.0,
+     "objects": "LIDS"},
+    {"name": "lid_lower_R", "type": "eyelid", "center": "eye_R_center", "lid": "lid_R_lower",
+     "closed_at": at("lid_R_upper", 0.0, -0.1, 0.0), "radius": "eye_radius", "overshoot": 0.45,
+     "margin": 4.0, "hold": 8.0, "reach": 35.0, "shell": 2.0, "objects": "LIDS"},
+]
+
+MIDLINE: list[Spec] = [
+    {"name": "procerus", "type": "linear",
+     "attachment": at("nose_bridge", 0.0, -1.2, 0.2), "insertion": at("glabella", 0.0, 0.8, 0.0),
+     "angle": 35, "strength": 0.12, "slide": True},
+    {"name": "mentalis", "type": "linear",
+     "attachment": at("lower_lip_center", 0.0, -0.6, 0.4), "insertion": at("chin", 0.0, 0.4, 0.0),
+     "angle": 45, "strength": 0.3, "slide": True},
+    {"name": "orbicularis_oris", "type": "sphincter", "center": "mouth_center",
+     "width": 6.6, "height": 4.6, "depth": 3.0, "inner": 0.55, "strength": 0.22, "protrude": 0.15},
+    {"name": "lips_pucker", "type": "sphincter", "center": "mouth_center",
+     "width": 7.5, "height": 5.5, "depth": 3.0, "inner": 0.45, "strength": 0.3, "protrude": 1.0},
+    {"name": "jaw", "type": "jaw", "pivot": "jaw_hinge", "mouth": "mouth_center", "angle": 25,
+     "blend": [-1.0, 6.0], "fade": [40.0, 75.0], "rigid": "JAW_RIGID"},
+]
+
+GAZE: list[Spec] = [
+    {"name": "gaze_yaw_R", "type": "gaze", "objects": "EYE_R", "center": "eye_R_center", "angle": 30,
+     "range": [-1.0, 1.0]},
+    {"name": "gaze_pitch_R", "type": "gaze", "objects": "EYE_R", "center": "eye_R_center", "angle": 25,
+     "axis": [-1.0, 0.0, 0.0], "range": [-1.0, 1.0]},
+]
+
+LENGTHS = {"width", "height", "depth", "protrude", "falloff_start", "falloff_end"}
+
+
+def mirror(value: Any) -> Any:
+    if isinstance(value, str):
+        return value.replace("_R_", "_L_").replace("_R", "_L") if "_R" in value else value
+    if isinstance(value, dict):
+        out = {k: mirror(v) for k, v in value.items()}
+        if "offset" in value:
+            out["offset"] = [-value["offset"][0], *value["offset"][1:]]
+        if "sector" in value:  # angles from the right axis: x -> -x maps a to 180 - a
+            out["sector"] = [180.0 - value["sector"][1], 180.0 - value["sector"][0]]
+        if "axis" in value:
+            out["axis"] = [value["axis"][0], -value["axis"][1], -value["axis"][2]]
+        return out
+    if isinstance(value, list):
+        return [mirror(v) for v in value]
+    return value
+
+
+def fmt(value: Any) -> str:
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, str):
+        return value
+    if isinstance(value, float | int):
+        return f"{round(value, 4):g}"
+    if isinstance(value, list):
+        return "[" + ", ".join(fmt(v) for v in value) + "]"
+    if isinstance(value, dict):
+        if value.get("offset") == [0.0, 0.0, 0.0]:
+            return value["at"]
+        return "{" + ", ".join(f"{k}: {fmt(v)}" for k, v in value.items()) + "}"
+    raise TypeError(value)
+
+
+def scaled(spec: Spec, scale: float, groups: dict[str, list[str]]) -> Spec:
+    out: Spec = {}
+    for key, value in spec.items():
+        if isinstance(value, dict) and "offset" in value:
+            value = {"at": value["at"], "offset": [round(v * scale, 5) for v in value["offset"]]}
+        elif isinstance(value, list) and value and isinstance(value[0], dict):
+            value = [{"at": v["at"], "offset": [round(x * scale, 5) for x in v["offset"]]} for v in value]
+        elif key in LENGTHS and not (spec["type"] == "sheet" and key.startswith("falloff")):
+            value = value * scale  # (a sheet's falloff is a fraction of each fibre's length)
+        elif isinstance(value, str) and value in groups:
+            if not groups[value]:
+                continue
+            value = groups[value]
+        out[key] = value
+    return out
+
+
+def rig(scale: float, groups: dict[str, list[str]], gaze: bool) -> list[Spec]:
+    out = []
+    for spec in SIDED:
+        out.append(scaled(spec, scale, groups))
+        left = dict(groups)
+        left["EYE_R"] = groups.get("EYE_L", [])
+        out.append(scaled(mirror(spec), scale, left))
+    out += [scaled(spec, scale, groups) for spec in MIDLINE]
+    if gaze:
+        for spec in GAZE:
+            out.append(scaled(spec, scale, groups))
+            out.append(scaled(mirror(spec) | {"objects": "EYE_L"}, scale, groups))
+    return out
+
+
+def to_yaml(specs: list[Spec]) -> str:
+    lines = ["muscles:"]
+    for spec in specs:
+        items = list(spec.items())
+        lines.append(f"  - {items[0][0]}: {fmt(items[0][1])}")
+        lines += [f"    {k}: {fmt(v)}" for k, v in items[1:]]
+    return "\n".join(lines) + "\n"
+
+
+def main(argv: list[str] | None = None) -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--scale", type=float, default=1.0, help="mesh units per cm (0.1 for decimetres)")
+    ap.add_argument("--lids", default="", help="objects forming the eyelids, comma separated")
+    ap.add_argument("--eyes", default="", help="right eye objects;left eye objects (each comma separated)")
+    ap.add_argument("--jaw-rigid", default="", help="objects that follow the jaw rigidly (lower teeth, tongue)")
+    args = ap.parse_args(argv)
+
+    def names(text: str) -> list[str]:
+        return [t for t in text.split(",") if t]
+
+    eyes = args.eyes.split(";") if args.eyes else ["", ""]
+    groups = {"LIDS": names(args.lids), "JAW_RIGID": names(args.jaw_rigid), "EYE_R": names(eyes[0]),
+              "EYE_L": names(eyes[1])}
+    print(to_yaml(rig(args.scale, groups, bool(args.eyes))), end="")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,140 @@
+# FACS action units and expression presets for mimika (see docs/scene-format.md, "Action units and expressions").
+#
+# An action unit maps muscle (or zone) names to weights. 'R' and 'L' hold the person's right/left halves, so
+# AU12R fires only the right side; 'muscles' holds weights for both sides or midline muscles (a one-sided
+# variant fires those at half weight, so AU4R + AU4L = AU4). Every scene that uses this file must define the
+# muscles named here (see data/default.yaml, tests/scenes/makehuman.yaml, tests/scenes/ict.yaml).
+# Adding an AU or an expression is a YAML edit only.
+
+action_units:
+  AU1:
+    name: inner brow raiser
+    R: {frontalis_inner_R: 1.0}
+    L: {frontalis_inner_L: 1.0}
+  AU2:
+    name: outer brow raiser
+    R: {frontalis_outer_R: 1.0}
+    L: {frontalis_outer_L: 1.0}
+  AU4:
+    name: brow lowerer
+    muscles: {procerus: 0.6}
+    R: {corrugator_R: 1.0}
+    L: {corrugator_L: 1.0}
+  AU5:
+    name: upper lid raiser
+    R: {lid_upper_R: -0.3}
+    L: {lid_upper_L: -0.3}
+  AU6:
+    name: cheek raiser
+    R: {orbicularis_oculi_R: 1.0, lid_lower_R: 0.15}
+    L: {orbicularis_oculi_L: 1.0, lid_lower_L: 0.15}
+  AU7:
+    name: lid tightener
+    R: {lid_lower_R: 0.5, lid_upper_R: 0.12, orbicularis_oculi_R: 0.25}
+    L: {lid_lower_L: 0.5, lid_upper_L: 0.12, orbicularis_oculi_L: 0.25}
+  AU9:
+    name: nose wrinkler
+    muscles: {procerus: 0.5}
+    R: {levator_nasi_R: 1.0}
+    L: {levator_nasi_L: 1.0}
+  AU10:
+    name: upper lip raiser
+    R: {levator_labii_R: 1.0}
+    L: {levator_labii_L: 1.0}
+  AU11:
+    name: nasolabial deepener
+    R: {zygomatic_minor_R: 1.0}
+    L: {zygomatic_minor_L: 1.0}
+  AU12:
+    name: lip corner puller
+    R: {zygomatic_major_R: 1.0}
+    L: {zygomatic_major_L: 1.0}
+  AU14:
+    name: dimpler
+    R: {buccinator_R: 1.0}
+    L: {buccinator_L: 1.0}
+  AU15:
+    name: lip corner depressor
+    R: {depressor_anguli_R: 1.0}
+    L: {depressor_anguli_L: 1.0}
+  AU16:
+    name: lower lip depressor
+    R: {depressor_labii_R: 1.0}
+    L: {depressor_labii_L: 1.0}
+  AU17:
+    name: chin raiser
+    muscles: {mentalis: 1.0}
+  AU18:
+    name: lip pucker
+    muscles: {lips_pucker: 1.0, orbicularis_oris: 0.4}
+  AU20:
+    name: lip stretcher
+    R: {risorius_R: 1.0}
+    L: {risorius_L: 1.0}
+  AU22:
+    name: lip funneler
+    muscles: {lips_pucker: 0.8, jaw: 0.08}
+    R: {depressor_labii_R: 0.4, levator_labii_R: 0.3}
+    L: {depressor_labii_L: 0.4, levator_labii_L: 0.3}
+  AU23:
+    name: lip tightener
+    muscles: {orbicularis_oris: 1.0}
+  AU24:
+    name: lip pressor
+    muscles: {orbicularis_oris: 0.5, mentalis: 0.5}
+  AU25:
+    name: lips part
+    muscles: {jaw: 0.05}
+    R: {depressor_labii_R: 0.4}
+    L: {depressor_labii_L: 0.4}
+  AU26:
+    name: jaw drop
+    muscles: {jaw: 0.5}
+  AU27:
+    name: mouth stretch
+    muscles: {jaw: 1.0}
+    R: {risorius_R: 0.2}
+    L: {risorius_L: 0.2}
+  AU41:
+    name: lid droop
+    R: {lid_upper_R: 0.3}
+    L: {lid_upper_L: 0.3}
+  AU42:
+    name: slit
+    R: {lid_upper_R: 0.55, lid_lower_R: 0.3}
+    L: {lid_upper_L: 0.55, lid_lower_L: 0.3}
+  AU43:
+    name: eyes closed
+    R: {lid_upper_R: 1.0, lid_lower_R: 0.15}
+    L: {lid_upper_L: 1.0, lid_lower_L: 0.15}
+  AU44:
+    name: squint
+    R: {lid_lower_R: 0.6, lid_upper_R: 0.3, orbicularis_oculi_R: 0.3}
+    L: {lid_lower_L: 0.6, lid_upper_L: 0.3, orbicularis_oculi_L: 0.3}
+  AU45:
+    name: blink
+    R: {lid_upper_R: 1.0, lid_lower_R: 0.15}
+    L: {lid_upper_L: 1.0, lid_lower_L: 0.15}
+  AU61:
+    name: eyes turn left
+    muscles: {gaze_yaw_R: 1.0, gaze_yaw_L: 1.0}
+  AU62:
+    name: eyes turn right
+    muscles: {gaze_yaw_R: -1.0, gaze_yaw_L: -1.0}
+  AU63:
+    name: eyes up
+    muscles: {gaze_pitch_R: 1.0, gaze_pitch_L: 1.0}
+  AU64:
+    name: eyes down
+    muscles: {gaze_pitch_R: -1.0, gaze_pitch_L: -1.0}
+
+# Presets: thesis table 1.2 for the first five, tuned against its chapter 1.2.1 descriptions and the renders in
+# docs/images; disgust and contempt from the same chapter (asymmetric raised upper lip; one-sided smile).
+expressions:
+  surprise: {AU1: 1.0, AU2: 1.0, AU5: 1.0, AU26: 0.8, AU25: 0.6, AU16: 0.2, AU20: 0.1, AU15: 0.1}
+  fear: {AU1: 1.0, AU2: 0.5, AU4: 0.6, AU5: 1.0, AU7: 0.2, AU20: 1.0, AU25: 0.6, AU26: 0.3, AU15: 0.2}
+  anger: {AU4: 1.0, AU7: 0.9, AU5: 0.3, AU9: 0.3, AU10: 0.5, AU23: 0.6, AU17: 0.4, AU20: 0.2, AU26: 0.1}
+  joy: {AU6: 0.9, AU12: 1.0, AU25: 0.4, AU26: 0.15, AU14: 0.2, AU1: 0.1}
+  sadness: {AU1: 1.0, AU4: 0.6, AU15: 1.0, AU17: 0.6, AU41: 0.3, AU23: 0.2}
+  disgust: {AU9: 1.0, AU10: 0.7, AU10R: 0.4, AU4: 0.4, AU15: 0.3, AU16: 0.2, AU17: 0.5, AU25: 0.2}
+  contempt: {AU12R: 0.6, AU14R: 1.0, AU2R: 0.2}

@@ -1,0 +1,138 @@
+"""A MeshData on the GPU: static vertex buffers, the influence buffer texture, material textures.
+
+Upload happens once per mesh (vertices) and once per selection (influence); a frame only draws.
+"""
+
+from __future__ import annotations
+
+import ctypes
+from pathlib import Path
+
+import numpy as np
+from PIL import Image
+from pyglet import gl
+
+from engine.influence import Influence
+from engine.mesh import MeshData
+
+
+def _gen(fn) -> int:
+    handle = gl.GLuint()
+    fn(1, ctypes.byref(handle))
+    return handle.value
+
+
+def _buffer(target: int, data: np.ndarray, usage: int = gl.GL_STATIC_DRAW) -> int:
+    buf = _gen(gl.glGenBuffers)
+    gl.glBindBuffer(target, buf)
+    gl.glBufferData(target, max(data.nbytes, 4), data.ctypes.data if data.nbytes else None, usage)
+    return buf
+
+
+def load_texture(path: Path, warnings: list[str], srgb_flip: bool = True) -> int | None:
+    """An RGBA8 mipmapped texture, rows flipped for OBJ's bottom-left UV origin; None on failure."""
+    try:
+        with Image.open(path) as img:
+            rgba = np.asarray(img.convert("RGBA"), dtype=np.uint8)[::-1].copy()
+    except (OSError, ValueError) as exc:
+        warnings.append(f"{path}: cannot read texture ({exc}); using a flat material")
+        return None
+    tex = _gen(gl.glGenTextures)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, tex)
+    h, w = rgba.shape[:2]
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA8, w, h, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, rgba.ctypes.data)
+    gl.glGenerateMipmap(gl.GL_TEXTURE_2D)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR_MIPMAP_LINEAR)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_LINEAR)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_WRAP_S, gl.GL_REPEAT)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_WRAP_T, gl.GL_REPEAT)
+    return tex
+
+
+class GpuMesh:
+    ATTRIBUTES = ("a_position", "a_normal", "a_uv", "a_tangent", "a_span")
+
+    def __init__(self, mesh: MeshData, warnings: list[str]) -> None:
+        self.mesh = mesh
+        vp = mesh.vertex_pos
+        self.vertex_count = len(vp)
+        self._arrays = {
+            "a_position": (mesh.rest[vp].astype(np.float32), 3),
+            "a_normal": (mesh.normals[vp].astype(np.float32), 3),
+            "a_uv": (mesh.vertex_uv.astype(np.float32), 2),
+            "a_tangent": (mesh.vertex_tangent.astype(np.float32), 4),
+        }
+        self._buffers = {name: _buffer(gl.GL_ARRAY_BUFFER, data) for name, (data, _) in self._arrays.items()}
+        self._span_buffer = _buffer(gl.GL_ARRAY_BUFFER, np.zeros((self.vertex_count, 2), np.int32),
+                                    gl.GL_DYNAMIC_DRAW)
+        self._index_buffer = _buffer(gl.GL_ELEMENT_ARRAY_BUFFER, mesh.indices)
+        self._vaos: dict[int, int] = {}
+        self.influence_tbo = _gen(gl.glGenBuffers)
+        self.influence_texture = _gen(gl.glGenTextures)
+        self.upload_influence(None)
+        self.textures: dict[str, tuple[int | None, int | None]] = {}
+        for group in mesh.groups:
+            mat = group.material
+            if mat.name in self.textures:
+                continue
+            diffuse = load_texture(mat.diffuse_map, warnings) if mat.diffuse_map else None
+            normal = load_texture(mat.normal_map, warnings) if mat.normal_map else None
+            self.textures[mat.name] = (diffuse, normal)
+
+    def vao_for(self, program_id: int) -> int:
+        """One VAO per program, bound by the attribute locations that program kept."""
+        if program_id in self._vaos:
+            return self._vaos[program_id]
+        vao = _gen(gl.glGenVertexArrays)
+        gl.glBindVertexArray(vao)
+        for name, (_, size) in self._arrays.items():
+            loc = gl.glGetAttribLocation(program_id, name.encode())
+            if loc < 0:
+                continue
+            gl.glBindBuffer(gl.GL_ARRAY_BUFFER, self._buffers[name])
+            gl.glEnableVertexAttribArray(loc)
+            gl.glVertexAttribPointer(loc, size, gl.GL_FLOAT, gl.GL_FALSE, 0, None)
+        loc = gl.glGetAttribLocation(program_id, b"a_span")
+        if loc >= 0:
+            gl.glBindBuffer(gl.GL_ARRAY_BUFFER, self._span_buffer)
+            gl.glEnableVertexAttribArray(loc)
+            gl.glVertexAttribIPointer(loc, 2, gl.GL_INT, 0, None)
+        gl.glBindBuffer(gl.GL_ELEMENT_ARRAY_BUFFER, self._index_buffer)
+        gl.glBindVertexArray(0)
+        self._vaos[program_id] = vao
+        return vao
+
+    def upload_influence(self, influence: Influence | None) -> None:
+        """The once-per-selection upload: per-vertex spans and the packed entries."""
+        if influence is None:
+            spans = np.zeros((self.vertex_count, 2), np.int32)
+            texels = np.zeros((3, 4), np.float32)
+        else:
+            spans = np.ascontiguousarray(influence.span[self.mesh.vertex_pos], dtype=np.int32)
+            texels = influence.texels()
+            if len(texels) == 0:
+                texels = np.zeros((3, 4), np.float32)
+        gl.glBindBuffer(gl.GL_ARRAY_BUFFER, self._span_buffer)
+        gl.glBufferSubData(gl.GL_ARRAY_BUFFER, 0, spans.nbytes, spans.ctypes.data)
+        gl.glBindBuffer(gl.GL_TEXTURE_BUFFER, self.influence_tbo)
+        gl.glBufferData(gl.GL_TEXTURE_BUFFER, texels.nbytes, texels.ctypes.data, gl.GL_STATIC_DRAW)
+        gl.glBindTexture(gl.GL_TEXTURE_BUFFER, self.influence_texture)
+        gl.glTexBuffer(gl.GL_TEXTURE_BUFFER, gl.GL_RGBA32F, self.influence_tbo)
+        gl.glBindBuffer(gl.GL_TEXTURE_BUFFER, 0)
+
+    def bind_influence(self, unit: int) -> None:
+        gl.glActiveTexture(gl.GL_TEXTURE0 + unit)
+        gl.glBindTexture(gl.GL_TEXTURE_BUFFER, self.influence_texture)
+
+    def draw_group(self, first: int, count: int, mode: int = gl.GL_TRIANGLES) -> None:
+        gl.glDrawElements(mode, count, gl.GL_UNSIGNED_INT, ctypes.c_void_p(first * 4))
+
+    def delete(self) -> None:
+        bufs = [*self._buffers.values(), self._span_buffer, self._index_buffer, self.influence_tbo]
+        gl.glDeleteBuffers(len(bufs), (gl.GLuint * len(bufs))(*bufs))
+        texs = [self.influence_texture] + [t for pair in self.textures.values() for t in pair if t]
+        gl.glDeleteTextures(len(texs), (gl.GLuint * len(texs))(*texs))
+        if self._vaos:
+            vaos = list(self._vaos.values())
+            gl.glDeleteVertexArrays(len(vaos), (gl.GLuint * len(vaos))(*vaos))

@@ -1,0 +1,277 @@
+"""Scene files: YAML (safe, line-marked) → validated specs → a built scene (mesh + deformer bases).
+
+Every check reports ``file:line: message``. Unknown keys are errors. See docs/scene-format.md.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+import engine.muscles  # noqa: F401  (registers the muscle types)
+from engine import keys as keynames
+from engine.basis import Basis
+from engine.deformers import REGISTRY, BuildContext, types_of
+from engine.errors import SceneError, did_you_mean
+from engine.expressions import Facs, load_facs
+from engine.mesh import AXES, MeshData, build_mesh
+from engine.objfile import ObjData, read_obj
+from engine.schema import Ctx, Field, check_mapping
+from engine.yamlio import LineDict, LineList, load_yaml
+
+AXIS_NAMES = tuple(AXES)
+
+TOP_FIELDS = {
+    "mesh": Field("mapping", "the OBJ file and how to read it", required=True),
+    "landmarks": Field("str", "YAML file of named points (relative to the scene), used by corners and muscles"),
+    "camera": Field("mapping", "initial view"),
+    "zones": Field("list", "flat deformation zones (thesis)", default=None),
+    "muscles": Field("list", "muscle deformers", default=None),
+    "systems": Field("str_list", "plugin systems 'module:Class' to load (run only when trusted)", default=None),
+    "action_units": Field("sources", "FACS action units: a YAML file, an inline mapping, or a list of those"),
+    "expressions": Field("sources", "expressions composed of action units: a file, a mapping, or a list"),
+}
+
+MESH_FIELDS = {
+    "obj": Field("str", "path of the OBJ file, relative to the scene file", required=True),
+    "up": Field("str", "axis pointing up in the OBJ", default="+y", extra={"choices": AXIS_NAMES}),
+    "front": Field("str", "axis the face looks along", default="+z", extra={"choices": AXIS_NAMES}),
+    "units": Field("str", "length unit of the OBJ, for display only (e.g. cm, dm, m)", default="units"),
+    "draw": Field("str_list", "objects to draw (default: every object no zone uses as corners)"),
+    "select": Field("str_list", "objects zones select vertices from (default: the drawn objects)"),
+}
+
+CAMERA_FIELDS = {
+    "yaw": Field("float", "degrees, turns the head to its left when positive", default=0.0),
+    "pitch": Field("float", "degrees, looks from above when positive", default=0.0, extra={"min": -89, "max": 89}),
+    "distance": Field("float", "from the target, in head sizes", default=1.6, extra={"positive": True}),
+    "fov": Field("float", "vertical field of view in degrees", default=30.0, extra={"min": 5, "max": 120}),
+    "target": Field("point", "point looked at (default: centre of the drawn mesh)"),
+}
+
+COMMON_FIELDS = {
+    "name": Field("str", "unique name, used by --set, the HUD and action units", required=True),
+    "range": Field("range", "lowest and highest contraction"),
+    "keys": Field("mapping", "{increase: KEY, decrease: KEY}"),
+    "rate": Field("float", "contraction change per second while a key is held", default=1.0,
+                  extra={"positive": True}),
+    "value": Field("float", "initial contraction", default=0.0),
+}
+
+KEY_FIELDS = {
+    "increase": Field("str", "key that raises the contraction"),
+    "decrease": Field("str", "key that lowers the contraction"),
+}
+
+
+@dataclass
+class DeformerSpec:
+    name: str
+    section: str  # "zones" or "muscles"
+    type: str
+    params: dict[str, Any]
+    range: tuple[float, float]
+    increase: str | None
+    decrease: str | None
+    rate: float
+    value: float
+    line: int
+
+
+@dataclass
+class CameraSpec:
+    yaw: float = 0.0
+    pitch: float = 0.0
+    distance: float = 1.6
+    fov: float = 30.0
+    target: Any = None
+
+
+@dataclass
+class SceneSpec:
+    path: Path
+    obj_path: Path
+    up: str
+    front: str
+    units: str
+    draw: list[str] | None
+    select: list[str] | None
+    lines: dict[str, int]
+    landmarks: dict[str, Any]
+    camera: CameraSpec
+    deformers: list[DeformerSpec]
+    systems: list[str]
+    raw: LineDict = field(repr=False, default_factory=LineDict)
+    facs: Facs = field(default_factory=Facs)  # action units and expressions, checked against the deformers
+
+    def deformer(self, name: str) -> DeformerSpec | None:
+        return next((d for d in self.deformers if d.name == name), None)
+
+
+@dataclass
+class Scene:
+    spec: SceneSpec
+    obj: ObjData
+    mesh: MeshData
+    bases: list[Basis]
+    warnings: list[str]
+
+
+def _load_landmarks(path: Path, scene_file: str, line: int) -> dict[str, Any]:
+    if not path.is_file():
+        raise SceneError(f"landmarks file '{path}' not found", scene_file, line)
+    data = load_yaml(path)
+    if not isinstance(data, LineDict):
+        raise SceneError("a landmarks file must map names to [x, y, z] points or numbers", path, 1)
+    out: dict[str, Any] = {}
+    for name, value in data.items():
+        if isinstance(value, int | float) and not isinstance(value, bool):
+            out[name] = float(value)
+        elif (isinstance(value, list) and len(value) == 3
+              and all(isinstance(v, int | float) and not isinstance(v, bool) for v in value)):
+            out[name] = tuple(float(v) for v in value)
+        else:
+            raise SceneError(f"landmark '{name}' must be [x, y, z] or a number", path, data.line_of(name))
+    return out
+
+
+def _deformer(ctx: Ctx, node: Any, section: str, line: int, reserved: dict[str, str]) -> DeformerSpec:
+    type_key = "shape" if section == "zones" else "type"
+    kinds = types_of(section)
+    if not isinstance(node, LineDict):
+        raise ctx.fail(f"each entry of '{section}' must be a mapping", line)
+    if type_key not in node:
+        raise ctx.fail(f"this entry of '{section}' needs '{type_key}': one of {', '.join(kinds)}", node.line)
+    kind = node[type_key]
+    if not isinstance(kind, str) or kind not in kinds:
+        raise ctx.fail(
+            f"unknown {type_key} '{kind}'{did_you_mean(str(kind), kinds)}; expected one of {', '.join(kinds)}",
+            node.line_of(type_key),
+        )
+    fields = {**COMMON_FIELDS, type_key: Field("str", "deformer type", required=True), **kinds[kind].fields}
+    values = check_mapping(ctx, node, fields, f"{section[:-1]} '{node.get('name', '?')}'")
+    default_range = (-1.0, 1.0) if section == "zones" else (0.0, 1.0)
+    low, high = values["range"] or default_range
+    increase = decrease = None
+    if values["keys"] is not None:
+        key_values = check_mapping(ctx, values["keys"], KEY_FIELDS, "keys")
+        found: list[str | None] = []
+        for which in ("increase", "decrease"):
+            name = key_values[which]
+            if name is None:
+                found.append(None)
+                continue
+            key_line = values["keys"].line_of(which)
+            canon = keynames.canonical(name)
+            if canon is None:
+                raise ctx.fail(f"'{name}' is not a key name{did_you_mean(name.upper(), keynames.KEY_NAMES)}; "
+                               "use a letter, digit, F1-F12 or a name such as UP, SPACE", key_line)
+            if canon in reserved:
+                raise ctx.fail(f"key {canon} is already bound to {reserved[canon]}", key_line)
+            reserved[canon] = f"'{values['name']}' ({which})"
+            found.append(canon)
+        increase, decrease = found
+    if not low <= values["value"] <= high:
+        raise ctx.fail(f"'value' {values['value']} is outside the range [{low}, {high}]", node.line_of("value"))
+    params = {k: v for k, v in values.items() if k in kinds[kind].fields or k.startswith("__")}
+    return DeformerSpec(values["name"], section, kind, params, (low, high), increase, decrease,
+                        values["rate"], values["value"], node.line)
+
+
+def load_scene_spec(path: Path | str, reserved_keys: dict[str, str] | None = None) -> SceneSpec:
+    """Parse and validate a scene file (no mesh loading yet). ``reserved_keys``: key -> what uses it."""
+    path = Path(path)
+    file = str(path)
+    doc = load_yaml(path)
+    ctx = Ctx(file)
+    if doc is None:
+        raise SceneError("the scene file is empty; it needs at least a 'mesh' section", file, 1)
+    top = check_mapping(ctx, doc, TOP_FIELDS, "the scene")
+    mesh = check_mapping(ctx, top["mesh"], MESH_FIELDS, "'mesh'")
+    up, front = mesh["up"], mesh["front"]
+    if AXES[up][0] * AXES[front][0] + AXES[up][1] * AXES[front][1] + AXES[up][2] * AXES[front][2] != 0:
+        raise ctx.fail(f"'up' ({up}) and 'front' ({front}) must be different, perpendicular axes",
+                       doc["mesh"].line_of("front"))
+    obj_path = (path.parent / mesh["obj"]).resolve()
+    landmarks: dict[str, Any] = {}
+    if top["landmarks"] is not None:
+        landmarks = _load_landmarks((path.parent / top["landmarks"]).resolve(), file, doc.line_of("landmarks"))
+    cam = CameraSpec()
+    if top["camera"] is not None:
+        cv = check_mapping(ctx, top["camera"], CAMERA_FIELDS, "'camera'")
+        cam = CameraSpec(cv["yaw"], cv["pitch"], cv["distance"], cv["fov"], cv["target"])
+
+    reserved = dict(reserved_keys or {})
+    deformers: list[DeformerSpec] = []
+    names: dict[str, int] = {}
+    for section in ("zones", "muscles"):
+        items = top[section]
+        if items is None:
+            continue
+        assert isinstance(items, LineList)
+        for i, item in enumerate(items):
+            spec = _deformer(ctx, item, section, items.line_of(i), reserved)
+            if spec.name in names:
+                raise ctx.fail(f"duplicate name '{spec.name}' (first used on line {names[spec.name]})", spec.line)
+            names[spec.name] = spec.line
+            deformers.append(spec)
+    systems = top["systems"] or []
+    for i, entry in enumerate(systems):
+        if ":" not in entry:
+            line = doc["systems"].line_of(i)
+            raise ctx.fail(f"system '{entry}' must be written as 'module:Class'", line)
+    facs = load_facs(top["action_units"], top["expressions"], path.parent, file, doc.key_lines, list(names))
+    return SceneSpec(
+        path=path, obj_path=obj_path, up=up, front=front, units=mesh["units"], draw=mesh["draw"],
+        select=mesh["select"], lines={"mesh": doc.line_of("mesh"), **{f"mesh.{k}": v for k, v in
+                                                                     doc["mesh"].key_lines.items()}},
+        landmarks=landmarks, camera=cam, deformers=deformers, systems=list(systems), raw=doc,
+        facs=facs,
+    )
+
+
+def _check_parts(spec: SceneSpec, obj: ObjData, names: list[str], key: str) -> None:
+    for name in names:
+        if name not in obj.parts:
+            raise SceneError(
+                f"'{key}' names object '{name}', but {obj.path.name} has: {', '.join(obj.parts)}"
+                f"{did_you_mean(name, obj.parts)}",
+                spec.path, spec.lines.get(f"mesh.{key}", spec.lines["mesh"]),
+            )
+
+
+def zone_object_names(spec: SceneSpec) -> set[str]:
+    return {d.params["object"] for d in spec.deformers if d.section == "zones" and d.params.get("object")}
+
+
+def build_scene(spec: SceneSpec, obj: ObjData | None = None) -> Scene:
+    """Load the OBJ, build the render mesh and every deformer's basis."""
+    if obj is None:
+        if not spec.obj_path.is_file():
+            raise SceneError(f"OBJ file '{spec.obj_path}' not found", spec.path, spec.lines.get("mesh.obj"))
+        obj = read_obj(spec.obj_path)
+    zone_parts = zone_object_names(spec)
+    draw = spec.draw if spec.draw is not None else [p for p in obj.parts if p not in zone_parts]
+    _check_parts(spec, obj, draw, "draw")
+    select = spec.select if spec.select is not None else draw
+    _check_parts(spec, obj, select, "select")
+    mesh = build_mesh(obj, draw, spec.up, spec.front)
+    zone_objects = {name: obj.positions[part.corners_v and list(dict.fromkeys(part.corners_v))]
+                    for name, part in obj.parts.items() if name in zone_parts}
+    ctx = BuildContext(mesh, spec.landmarks, str(spec.path), select, zone_objects)
+    bases = [build_deformer(d, ctx) for d in spec.deformers]
+    return Scene(spec, obj, mesh, bases, list(obj.warnings))
+
+
+def build_deformer(spec: DeformerSpec, ctx: BuildContext) -> Basis:
+    basis = REGISTRY[spec.type].build(spec.params, ctx)
+    if basis.delta is not None and not np.all(np.isfinite(basis.delta)):
+        raise ctx.fail(f"'{spec.name}' produced non-finite displacements; check its geometry", spec.line)
+    return basis
+
+
+def load_scene(path: Path | str, reserved_keys: dict[str, str] | None = None) -> Scene:
+    return build_scene(load_scene_spec(path, reserved_keys))

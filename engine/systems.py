@@ -1,0 +1,80 @@
+"""The built-in systems that need no GL: input and selection."""
+
+from __future__ import annotations
+
+import esper
+import numpy as np
+
+from engine.components import (
+    Contraction,
+    DeformState,
+    DeformZone,
+    Input,
+    KeyState,
+    Muscle,
+    SceneState,
+)
+from engine.ecs import App, System
+from engine.influence import pack
+from engine.mesh import face_normal_sums
+from engine.scene import build_deformer
+
+
+class InputSystem(System):
+    """Held keys change contractions smoothly: rate × dt per frame, clamped to the range (no key repeat)."""
+
+    name = "input"
+
+    def update(self, app: App, dt: float) -> None:
+        held = app.get(KeyState).held
+        if not held:
+            return
+        for _, (inp, con) in esper.get_components(Input, Contraction):
+            direction = (inp.increase in held) - (inp.decrease in held)
+            if direction:
+                con.set(con.value + direction * inp.rate * dt)
+
+
+def deformers() -> list[DeformZone | Muscle]:
+    """Zones and muscles in uniform-slot order."""
+    found = [c for _, c in esper.get_component(DeformZone)] + [c for _, c in esper.get_component(Muscle)]
+    return sorted(found, key=lambda c: c.slot)
+
+
+class SelectionSystem(System):
+    """Rebuilds the bases of changed zones/muscles and repacks the influence — only when something changed."""
+
+    name = "selection"
+    after = ("input",)
+
+    def __init__(self) -> None:
+        self._normal_sums: np.ndarray | None = None
+
+    def update(self, app: App, dt: float) -> None:
+        items = deformers()
+        state = app.get(DeformState)
+        if state.influence is not None and not any(d.dirty for d in items):
+            return
+        ctx = app.get(SceneState).context
+        for item in items:
+            if item.dirty or item.basis is None:
+                item.basis = build_deformer(item.spec, ctx)
+                item.dirty = False
+        mesh = ctx.mesh
+        if self._normal_sums is None:
+            self._normal_sums = face_normal_sums(mesh.rest, mesh.triangles)
+        bases: list = [None] * (max((d.slot for d in items), default=-1) + 1)
+        for item in items:
+            bases[item.slot] = item.basis
+        state.influence = pack(bases, mesh.rest, mesh.triangles, self._normal_sums)
+        state.version += 1
+
+
+def contraction_vector() -> np.ndarray:
+    """Contraction of every deformer by slot: the only per-frame data the GPU receives (with rotations)."""
+    pairs = [(z.slot, c.value) for _, (z, c) in esper.get_components(DeformZone, Contraction)]
+    pairs += [(m.slot, c.value) for _, (m, c) in esper.get_components(Muscle, Contraction)]
+    out = np.zeros(max((s for s, _ in pairs), default=-1) + 1)
+    for slot, value in pairs:
+        out[slot] = value
+    return out

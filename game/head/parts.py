@@ -1,0 +1,180 @@
+"""The separate parts inside the skin: eyeballs and the mouth interior (cavity, teeth, tongue)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from game.head.shape import Anatomy
+from game.head.skin import Skin
+
+Array = np.ndarray
+
+
+@dataclass
+class Part:
+    """A triangle mesh with per-corner texture coordinates (uv indexes `uvs` per face corner)."""
+
+    name: str
+    positions: Array
+    faces: Array
+    uvs: Array
+    face_uvs: Array
+    normals: Array
+
+
+def _normals(positions: Array, faces: Array) -> Array:
+    fn = np.cross(positions[faces[:, 1]] - positions[faces[:, 0]], positions[faces[:, 2]] - positions[faces[:, 0]])
+    vn = np.zeros_like(positions)
+    for k in range(3):
+        np.add.at(vn, faces[:, k], fn)
+    return vn / np.maximum(np.linalg.norm(vn, axis=1, keepdims=True), 1e-12)
+
+
+def _wind_outward(positions: Array, faces: Array, centre: Array, inward: bool = False) -> Array:
+    a, b, c = (positions[faces[:, k]] for k in range(3))
+    n = np.cross(b - a, c - a)
+    out = np.einsum("ij,ij->i", n, (a + b + c) / 3.0 - centre) > 0
+    if inward:
+        out = ~out
+    f = faces.copy()
+    f[~out] = f[~out][:, [0, 2, 1]]
+    return f
+
+
+def eyeball(centre: Array, radius: float, name: str, n_lat: int = 24, n_lon: int = 36) -> Part:
+    """A sphere whose front pole looks along +Z. Its texture is a front view of the eye (azimuthal
+    projection from the pupil), so the iris and pupil need no seam and no pole in the texture."""
+    lat = np.linspace(0.0, np.pi, n_lat + 1)[1:-1]
+    lon = np.linspace(0.0, 2.0 * np.pi, n_lon, endpoint=False)
+    la, lo = np.meshgrid(lat, lon, indexing="ij")
+    dirs = np.column_stack([(np.sin(la) * np.cos(lo)).ravel(), (np.sin(la) * np.sin(lo)).ravel(), np.cos(la).ravel()])
+    dirs = np.vstack([[0.0, 0.0, 1.0], dirs, [0.0, 0.0, -1.0]])
+    pos = centre + radius * dirs
+    rows = 1 + np.arange(len(lat) * n_lon).reshape(len(lat), n_lon)
+    faces = []
+    j = np.arange(n_lon)
+    jn = (j + 1) % n_lon
+    faces.append(np.column_stack([np.zeros(n_lon, int), rows[0, j], rows[0, jn]]))
+    for k in range(len(lat) - 1):
+        faces.append(np.column_stack([rows[k, j], rows[k + 1, j], rows[k + 1, jn]]))
+        faces.append(np.column_stack([rows[k, j], rows[k + 1, jn], rows[k, jn]]))
+    back = len(pos) - 1
+    faces.append(np.column_stack([rows[-1, j], np.full(n_lon, back), rows[-1, jn]]))
+    f = _wind_outward(pos, np.concatenate(faces), centre)
+    polar = np.arccos(np.clip(dirs[:, 2], -1.0, 1.0)) / np.pi
+    az = np.arctan2(dirs[:, 1], dirs[:, 0])
+    uv = np.column_stack([0.5 + 0.5 * polar * np.cos(az), 0.5 + 0.5 * polar * np.sin(az)])
+    return Part(name, pos, f, uv, f.copy(), _normals(pos, f))
+
+
+def mouth_interior(an: Anatomy, skin: Skin) -> Part:
+    """A dark sack hung from the lips' inner margin, with teeth rows and a tongue inside.
+
+    The sack's rim is a copy of the skin's mouth boundary, so an opened jaw shows the cavity, not the inside
+    of the head. Its faces look into the cavity (it is seen from inside). Texture: mouth_diffuse.png,
+    left half the cavity (darker to the back), top right teeth, bottom right tongue.
+    """
+    mx, my, mz = an.mouth
+    hw = an.mouth_half_width
+    op = skin.openings["mouth"]
+    rim = skin.positions[op.rings[0]]
+    t = op.t
+    n = len(t)
+    lf = an.p.lower_face
+    centre = np.array([0.0, my - 0.45 * lf, mz - 3.7])
+    radii = np.array([2.25 * hw / 2.5, 1.75 * lf, 2.7])
+    betas = np.radians([38.0, 60.0, 85.0, 110.0, 135.0, 158.0])
+    rows = [rim]
+    for b in betas:
+        rows.append(centre + np.column_stack([radii[0] * np.sin(b) * np.cos(t), radii[1] * np.sin(b) * np.sin(t),
+                                              np.full(n, radii[2] * np.cos(b))]))
+    pos = np.vstack(rows + [centre + [0.0, 0.0, -radii[2]]])
+    idx = np.arange(len(rows) * n).reshape(len(rows), n)
+    j = np.arange(n)
+    jn = (j + 1) % n
+    faces = []
+    for k in range(len(rows) - 1):
+        faces.append(np.column_stack([idx[k, j], idx[k + 1, j], idx[k + 1, jn]]))
+        faces.append(np.column_stack([idx[k, j], idx[k + 1, jn], idx[k, jn]]))
+    faces.append(np.column_stack([idx[-1, j], np.full(n, len(pos) - 1), idx[-1, jn]]))
+    sack_f = _wind_outward(pos, np.concatenate(faces), centre, inward=True)
+    depth = np.concatenate([np.repeat(np.linspace(0.0, 1.0, len(rows)), n), [1.0]])
+    sack_uv = np.column_stack([0.05 + 0.4 * depth, np.full(len(pos), 0.5)])
+
+    parts_pos = [pos]
+    parts_f = [sack_f]
+    parts_uv = [sack_uv]
+    base = len(pos)
+
+    def add(p: Array, f: Array, uv: Array) -> None:
+        nonlocal base
+        parts_pos.append(p)
+        parts_f.append(f + base)
+        parts_uv.append(uv)
+        base += len(p)
+
+    # Teeth: two curved slabs following the dental arch just behind the lips.
+    front_z = float(rim[:, 2].max()) - 0.35
+    for upper in (True, False):
+        radius = 2.35 * hw / 2.5 if upper else 2.2 * hw / 2.5
+        arc_c = np.array([0.0, 0.0, front_z - radius - (0.0 if upper else 0.12)])
+        ang = np.linspace(-1.15, 1.15, 25)
+        if upper:
+            y0, y1 = my - 0.05, my + 0.95
+        else:
+            y0, y1 = my - 0.9, my - 0.08
+        ring_pts = []
+        for rr, yy in ((radius, y0), (radius, y1), (radius - 0.55, y1), (radius - 0.55, y0)):
+            ring_pts.append(np.column_stack([arc_c[0] + rr * np.sin(ang), np.full(len(ang), yy),
+                                             arc_c[2] + rr * np.cos(ang)]))
+        p = np.vstack(ring_pts)
+        m = len(ang)
+        f = []
+        for s in range(4):
+            a0, a1 = s * m, ((s + 1) % 4) * m
+            i = np.arange(m - 1)
+            f.append(np.column_stack([a0 + i, a1 + i, a1 + i + 1]))
+            f.append(np.column_stack([a0 + i, a1 + i + 1, a0 + i + 1]))
+        # end caps
+        for e in (0, m - 1):
+            f.append(np.array([[e, m + e, 2 * m + e], [e, 2 * m + e, 3 * m + e]]))
+        tooth_centre = np.array([0.0, 0.5 * (y0 + y1), arc_c[2]])
+        ff = np.concatenate(f)
+        # wind so normals leave the slab: compare with the slab's mid-surface, not the arch centre
+        a, b, c = (p[ff[:, k]] for k in range(3))
+        nrm = np.cross(b - a, c - a)
+        cen = (a + b + c) / 3.0
+        horiz = cen - tooth_centre
+        horiz[:, 1] = 0.0
+        rad = np.linalg.norm(horiz, axis=1, keepdims=True)
+        mid = tooth_centre + horiz / np.maximum(rad, 1e-9) * (radius - 0.275)
+        mid[:, 1] = 0.5 * (y0 + y1)
+        out = np.einsum("ij,ij->i", nrm, cen - mid) > 0
+        ff[~out] = ff[~out][:, [0, 2, 1]]
+        add(p, ff, np.tile([[0.75, 0.8]], (len(p), 1)))
+
+    # Tongue: a flattened ellipsoid resting on the floor of the cavity.
+    tl = np.linspace(0.0, np.pi, 11)[1:-1]
+    tlo = np.linspace(0.0, 2.0 * np.pi, 20, endpoint=False)
+    la, lo = np.meshgrid(tl, tlo, indexing="ij")
+    td = np.column_stack([(np.sin(la) * np.cos(lo)).ravel(), (np.sin(la) * np.sin(lo)).ravel(), np.cos(la).ravel()])
+    td = np.vstack([[0.0, 0.0, 1.0], td, [0.0, 0.0, -1.0]])
+    tc = np.array([0.0, my - 1.05 * lf, front_z - 2.2])
+    tp = tc + td * np.array([1.65 * hw / 2.5, 0.55, 1.9])
+    trows = 1 + np.arange(len(tl) * len(tlo)).reshape(len(tl), len(tlo))
+    jj = np.arange(len(tlo))
+    jn2 = (jj + 1) % len(tlo)
+    tf = [np.column_stack([np.zeros(len(tlo), int), trows[0, jj], trows[0, jn2]])]
+    for k in range(len(tl) - 1):
+        tf.append(np.column_stack([trows[k, jj], trows[k + 1, jj], trows[k + 1, jn2]]))
+        tf.append(np.column_stack([trows[k, jj], trows[k + 1, jn2], trows[k, jn2]]))
+    tf.append(np.column_stack([trows[-1, jj], np.full(len(tlo), len(tp) - 1), trows[-1, jn2]]))
+    tff = _wind_outward(tp, np.concatenate(tf), tc)
+    add(tp, tff, np.tile([[0.75, 0.25]], (len(tp), 1)))
+
+    allp = np.vstack(parts_pos)
+    allf = np.vstack(parts_f)
+    alluv = np.vstack(parts_uv)
+    return Part("mouth", allp, allf, alluv, allf.copy(), _normals(allp, allf))

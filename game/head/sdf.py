@@ -1,0 +1,50 @@
+"""Vectorised signed-distance primitives and smooth blends (numpy, points as (N, 3) arrays).
+
+The head surface is the zero set of a field built from these. Only the sign and a rough distance matter:
+the mesher finds the surface by sphere tracing and bisection along rays, so the approximate ellipsoid
+distance is good enough and much cheaper than an exact one.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+Array = np.ndarray
+
+
+def ellipsoid(p: Array, centre: tuple[float, float, float], radii: tuple[float, float, float]) -> Array:
+    """Approximate (bound-like) distance to an axis-aligned ellipsoid (Inigo Quilez's k0*(k0-1)/k1)."""
+    q = (p - np.asarray(centre)) / np.asarray(radii)
+    k0 = np.sqrt(np.einsum("ij,ij->i", q, q))
+    q2 = q / np.asarray(radii)
+    k1 = np.sqrt(np.einsum("ij,ij->i", q2, q2)) + 1e-12
+    return k0 * (k0 - 1.0) / k1
+
+
+def sphere(p: Array, centre: Array | tuple[float, float, float], radius: float) -> Array:
+    return np.linalg.norm(p - np.asarray(centre), axis=1) - radius
+
+
+def round_cone(p: Array, a: tuple[float, float, float], b: tuple[float, float, float], ra: float, rb: float) -> Array:
+    """Capsule from a to b whose radius goes linearly from ra to rb (good enough for ra ~ rb)."""
+    a_ = np.asarray(a, dtype=float)
+    ab = np.asarray(b, dtype=float) - a_
+    t = np.clip(((p - a_) @ ab) / float(ab @ ab), 0.0, 1.0)
+    closest = a_ + t[:, None] * ab
+    return np.linalg.norm(p - closest, axis=1) - (ra + (rb - ra) * t)
+
+
+def smin(a: Array, b: Array, k: float) -> Array:
+    """Polynomial smooth union: blends the two surfaces over a band about k wide."""
+    h = np.maximum(k - np.abs(a - b), 0.0) / k
+    return np.minimum(a, b) - h * h * k * 0.25
+
+
+def ssub(a: Array, b: Array, k: float) -> Array:
+    """Smooth subtraction of b from a."""
+    return -smin(-a, b, k)
+
+
+def smoothstep(e0: float, e1: float, x: Array) -> Array:
+    t = np.clip((x - e0) / (e1 - e0), 0.0, 1.0)
+    return t * t * (3.0 - 2.0 * t)

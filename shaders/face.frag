@@ -1,0 +1,61 @@
+#version 330 core
+in vec3 v_view_pos;
+in vec3 v_normal;
+in vec4 v_tangent;
+in vec2 v_uv;
+
+uniform sampler2D u_diffuse_map;
+uniform sampler2D u_normal_map;
+uniform bool u_has_diffuse_map;
+uniform bool u_has_normal_map;
+uniform vec3 u_diffuse;
+uniform vec3 u_specular;
+uniform float u_shininess;
+uniform float u_opacity;
+uniform int u_mode;        // 0 textured + lit, 1 flat wire colour, 2 lit untextured clay
+uniform vec4 u_wire_colour;
+
+out vec4 frag_colour;
+
+// A key light from the upper left, a cool fill from the right, and a rim from behind (view space).
+const vec3 KEY_DIR = normalize(vec3(-0.45, 0.55, 0.70));
+const vec3 FILL_DIR = normalize(vec3(0.65, 0.05, 0.55));
+const vec3 RIM_DIR = normalize(vec3(0.0, 0.4, -1.0));
+
+void main() {
+    if (u_mode == 1) {
+        frag_colour = u_wire_colour;
+        return;
+    }
+    vec3 n = normalize(v_normal);
+    if (!gl_FrontFacing) n = -n;
+    if (u_has_normal_map && u_mode == 0) {
+        vec3 t = v_tangent.xyz;
+        float tl = length(t);
+        if (tl > 1e-6) {
+            t /= tl;
+            vec3 b = cross(n, t) * v_tangent.w;
+            vec3 m = texture(u_normal_map, v_uv).xyz * 2.0 - 1.0;
+            n = normalize(mat3(t, b, n) * m);
+        }
+    }
+    vec3 base = u_diffuse;
+    float alpha = u_opacity;
+    if (u_has_diffuse_map && u_mode == 0) {
+        vec4 tex = texture(u_diffuse_map, v_uv);
+        base *= tex.rgb;
+        alpha *= tex.a;
+    }
+    if (u_mode == 2) base = vec3(0.72, 0.66, 0.62);
+    vec3 v = normalize(-v_view_pos);
+    float key = max(dot(n, KEY_DIR), 0.0);
+    float fill = max(dot(n, FILL_DIR), 0.0);
+    // Wrapped diffuse approximates light scattering under skin, so shadow edges stay soft.
+    float wrap = max((dot(n, KEY_DIR) + 0.3) / 1.3, 0.0);
+    vec3 h = normalize(KEY_DIR + v);
+    float spec = pow(max(dot(n, h), 0.0), max(u_shininess, 1.0));
+    float rim = pow(1.0 - max(dot(n, v), 0.0), 3.0) * max(dot(n, RIM_DIR) + 0.5, 0.0);
+    vec3 colour = base * (0.16 + 0.62 * mix(key, wrap, 0.5) + 0.22 * fill * vec3(0.92, 0.96, 1.0))
+                + u_specular * spec * 0.8 + vec3(0.08) * rim;
+    frag_colour = vec4(pow(colour, vec3(1.0 / 1.1)), alpha);
+}
