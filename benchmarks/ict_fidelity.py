@@ -53,10 +53,20 @@ PAIRS = [
 
 
 def fit(field, target: np.ndarray) -> tuple[float, np.ndarray]:
-    """Intensity in [0, 3] minimising ‖field(s) − target‖², and the field there."""
-    res = minimize_scalar(lambda s: float(np.sum((field(s) - target) ** 2)), bounds=(0.0, 3.0),
-                          method="bounded", options={"xatol": 1e-4})
-    return float(res.x), field(res.x)
+    """The smallest intensity in [0, 3] minimising ‖field(s) − target‖², and the field there.
+
+    A coarse scan first: contractions clip at their range, so the error is flat past saturation and the
+    smallest minimiser is the meaningful one; then a bounded refinement around it."""
+    def err(s: float) -> float:
+        return float(np.sum((field(s) - target) ** 2))
+
+    grid = np.linspace(0.0, 3.0, 31)
+    errors = [err(s) for s in grid]
+    best = int(np.argmin(np.round(errors, 9)))
+    lo, hi = grid[max(best - 1, 0)], grid[min(best + 1, len(grid) - 1)]
+    res = minimize_scalar(err, bounds=(lo, hi), method="bounded", options={"xatol": 1e-4})
+    s = float(res.x) if res.fun < errors[best] else float(grid[best])
+    return s, field(s)
 
 
 def run(scene_path: Path = SCENE) -> list[dict]:

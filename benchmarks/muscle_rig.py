@@ -10,6 +10,7 @@ script is where the placement tuned on ICT-FaceKit (benchmarks/ict_fidelity.py) 
 from __future__ import annotations
 
 import argparse
+import re
 from typing import Any
 
 Spec = dict[str, Any]
@@ -22,50 +23,53 @@ def at(name: str, dx: float = 0.0, dy: float = 0.0, dz: float = 0.0) -> Spec:
 # Right side only; lengths in cm (scaled). "width"/"height"/"depth"/"protrude" are lengths too.
 SIDED: list[Spec] = [
     {"name": "frontalis_inner_R", "type": "sheet", "fibres": 4,
-     "attachments": [at("forehead_center", -0.4, 3.0, -1.5), at("forehead_center", -2.6, 3.0, -1.8)],
-     "insertions": [at("brow_R_inner", 0.7, 0.0, 0.0), at("brow_R_inner", -1.4, 0.2, -0.2)],
-     "angle": 22, "falloff_start": 1.0, "falloff_end": 1.45, "strength": 0.09, "slide": True},
+     "attachments": [at("forehead_center", -0.79, 1.98, 0.78), at("forehead_center", -5.51, 2.39, -0.51)],
+     "insertions": [at("brow_R_inner", -0.29, -0.11, 1.92), at("brow_R_inner", -3.08, 1.52, 0.48)],
+     "angle": 31.88, "falloff_start": 1.0, "falloff_end": 1.4, "strength": 0.14, "slide": True},
     {"name": "frontalis_outer_R", "type": "sheet", "fibres": 4,
-     "attachments": [at("forehead_center", -2.6, 3.0, -1.8), at("forehead_center", -5.0, 2.5, -3.5)],
-     "insertions": [at("brow_R_mid", 0.0, 0.0, 0.0), at("brow_R_outer", 0.0, 0.0, 0.0)],
-     "angle": 22, "falloff_start": 1.0, "falloff_end": 1.45, "strength": 0.13, "slide": True},
-    {"name": "corrugator_R", "type": "linear",
-     "attachment": at("glabella", -0.6, -0.9, -0.4), "insertion": at("brow_R_mid", 0.3, 0.0, 0.0),
-     "angle": 35, "strength": 0.22, "slide": True},
+     "attachments": [at("forehead_center", -3.04, 2.98, -1.61), at("forehead_center", -7.92, 1.65, -3.6)],
+     "insertions": [at("brow_R_mid", -0.64, 0.19, 1.32), at("brow_R_outer", 0.77, 0.33, 1.12)],
+     "angle": 34.01, "falloff_start": 1.0, "falloff_end": 1.25, "strength": 0.14, "slide": True},
+    {"name": "corrugator_R", "type": "linear", "attachment": at("glabella", 4.32, -6.8, 7.24),
+     "insertion": at("brow_R_mid", -3.07, 0.51, 7.73), "angle": 43.35, "strength": 0.11,
+     "slide": True},
     {"name": "orbicularis_oculi_R", "type": "sphincter",
-     "center": at("eye_R_center", 0.0, 0.6, 1.6), "width": 6.0, "height": 6.0, "depth": 3.0,
-     "inner": 0.45, "strength": 0.14, "protrude": 0.1, "sector": [190.0, 350.0]},
+     "center": at("eye_R_center", -1.79, 0.41, -0.67), "width": 6.14, "height": 14.0,
+     "depth": 4.0, "inner": 0.34, "strength": 0.45, "protrude": 0.23, "sector": [209.64, 303.99]},
     {"name": "levator_nasi_R", "type": "linear",
-     "attachment": at("eye_R_inner", 0.4, 0.8, 0.4), "insertion": at("nostril_R", 0.0, -0.2, 0.2),
-     "angle": 30, "strength": 0.16, "slide": True},
+     "attachment": at("eye_R_inner", -0.03, 4.27, 3.17),
+     "insertion": at("nostril_R", -2.34, 0.46, -0.24), "angle": 29.39, "strength": 0.11,
+     "slide": True},
     {"name": "levator_labii_R", "type": "linear",
-     "attachment": at("eye_R_center", 1.0, -1.6, 1.2), "insertion": at("upper_lip_center", -1.1, 0.0, -0.2),
-     "angle": 28, "strength": 0.14, "slide": True},
+     "attachment": at("eye_R_center", 0.01, 1.11, 2.25),
+     "insertion": at("upper_lip_center", -2.64, 1.04, -1.56), "angle": 31.87,
+     "strength": 0.11, "slide": True},
     {"name": "zygomatic_minor_R", "type": "linear",
      "attachment": at("cheekbone_R", 0.0, 0.0, -0.5), "insertion": at("upper_lip_center", -1.7, -0.3, -0.5),
      "angle": 25, "strength": 0.12, "slide": True},
     {"name": "zygomatic_major_R", "type": "linear",
-     "attachment": at("zygomatic_origin_R", 0.0, 0.3, -0.8), "insertion": at("lip_corner_R", 0.0, 0.0, 0.0),
-     "angle": 32, "strength": 0.32},
+     "attachment": at("zygomatic_origin_R", -1.86, 2.19, -3.25),
+     "insertion": at("lip_corner_R", -0.71, 0.49, -1.39), "angle": 26.1, "strength": 0.19},
     {"name": "buccinator_R", "type": "linear",
-     "attachment": at("lip_corner_R", -2.4, 0.6, -3.0), "insertion": at("lip_corner_R", 0.0, 0.0, 0.0),
-     "angle": 35, "strength": 0.22},
+     "attachment": at("lip_corner_R", -0.81, 2.04, -3.48),
+     "insertion": at("lip_corner_R", -0.04, -0.62, -0.18), "angle": 24.97, "strength": 0.19},
     {"name": "risorius_R", "type": "linear",
-     "attachment": at("lip_corner_R", -4.0, -1.5, -2.5), "insertion": at("lip_corner_R", 0.0, 0.0, 0.0),
-     "angle": 35, "strength": 0.2},
+     "attachment": at("lip_corner_R", -5.2, -1.39, -4.49),
+     "insertion": at("lip_corner_R", -0.3, -0.17, -0.86), "angle": 19.9, "strength": 0.14},
     {"name": "depressor_anguli_R", "type": "linear",
-     "attachment": at("chin", -2.4, 0.2, -1.2), "insertion": at("lip_corner_R", 0.0, 0.0, 0.0),
-     "angle": 32, "strength": 0.18, "slide": True},
+     "attachment": at("chin", -5.3, -2.17, -2.24),
+     "insertion": at("lip_corner_R", -0.59, -0.0, -0.25), "angle": 16.27, "strength": 0.07,
+     "slide": True},
     {"name": "depressor_labii_R", "type": "linear",
-     "attachment": at("chin", -1.3, -0.3, -0.6), "insertion": at("lower_lip_center", -0.9, 0.0, -0.1),
-     "angle": 30, "strength": 0.16, "slide": True},
+     "attachment": at("chin", -1.22, -0.94, -2.4),
+     "insertion": at("lower_lip_center", -1.68, -2.65, 0.59), "angle": 54.76,
+     "strength": 0.16, "slide": True},
     {"name": "lid_upper_R", "type": "eyelid", "center": "eye_R_center", "lid": "lid_R_upper",
-     "closed_at": at("lid_R_lower", 0.0, 0.1, 0.0), "radius": "eye_radius", "range": [-0.4, 1.0],
-     "margin": 4.0, "hold": 12.0, "reach": 45.0, "shell": 2.0,
-     "objects": "LIDS"},
+     "closed_at": at("lid_R_lower", 0.0, 0.1, 0.0), "radius": "eye_radius",
+     "range": [-0.6, 1.0], "margin": 32.25, "hold": 10.91, "reach": 17.16, "shell": 1.39, "objects": "LIDS"},
     {"name": "lid_lower_R", "type": "eyelid", "center": "eye_R_center", "lid": "lid_R_lower",
-     "closed_at": at("lid_R_upper", 0.0, -0.1, 0.0), "radius": "eye_radius", "overshoot": 0.45,
-     "margin": 4.0, "hold": 8.0, "reach": 35.0, "shell": 2.0, "objects": "LIDS"},
+     "closed_at": at("lid_R_upper", 0.0, -0.1, 0.0), "radius": "eye_radius", "overshoot": 0.7,
+     "margin": 12.05, "hold": 0.0, "reach": 68.92, "shell": 2.24, "objects": "LIDS"},
 ]
 
 MIDLINE: list[Spec] = [
@@ -73,12 +77,13 @@ MIDLINE: list[Spec] = [
      "attachment": at("nose_bridge", 0.0, -1.2, 0.2), "insertion": at("glabella", 0.0, 0.8, 0.0),
      "angle": 35, "strength": 0.12, "slide": True},
     {"name": "mentalis", "type": "linear",
-     "attachment": at("lower_lip_center", 0.0, -0.6, 0.4), "insertion": at("chin", 0.0, 0.4, 0.0),
-     "angle": 45, "strength": 0.3, "slide": True},
+     "attachment": at("lower_lip_center", 0.11, 7.95, 5.25),
+     "insertion": at("chin", 0.14, 0.47, 9.69), "angle": 65.13, "strength": 0.22,
+     "slide": True},
     {"name": "orbicularis_oris", "type": "sphincter", "center": "mouth_center",
      "width": 6.6, "height": 4.6, "depth": 3.0, "inner": 0.55, "strength": 0.22, "protrude": 0.15},
-    {"name": "lips_pucker", "type": "sphincter", "center": "mouth_center",
-     "width": 7.5, "height": 5.5, "depth": 3.0, "inner": 0.45, "strength": 0.3, "protrude": 1.0},
+    {"name": "lips_pucker", "type": "sphincter", "center": "mouth_center", "width": 12.0, "height": 5.07,
+     "depth": 3.0, "inner": -0.0, "strength": 0.15, "protrude": 1.79},
     {"name": "jaw", "type": "jaw", "pivot": "jaw_hinge", "mouth": "mouth_center", "angle": 25,
      "blend": [-1.0, 6.0], "fade": [40.0, 75.0], "rigid": "JAW_RIGID"},
 ]
@@ -173,6 +178,7 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--lids", default="", help="objects forming the eyelids, comma separated")
     ap.add_argument("--eyes", default="", help="right eye objects;left eye objects (each comma separated)")
     ap.add_argument("--jaw-rigid", default="", help="objects that follow the jaw rigidly (lower teeth, tongue)")
+    ap.add_argument("--alias", default="", help="landmark renames OLD=NEW,... for heads that name points otherwise")
     args = ap.parse_args(argv)
 
     def names(text: str) -> list[str]:
@@ -181,7 +187,11 @@ def main(argv: list[str] | None = None) -> None:
     eyes = args.eyes.split(";") if args.eyes else ["", ""]
     groups = {"LIDS": names(args.lids), "JAW_RIGID": names(args.jaw_rigid), "EYE_R": names(eyes[0]),
               "EYE_L": names(eyes[1])}
-    print(to_yaml(rig(args.scale, groups, bool(args.eyes))), end="")
+    text = to_yaml(rig(args.scale, groups, bool(args.eyes)))
+    for pair in names(args.alias):
+        old, new = pair.split("=")
+        text = re.sub(rf"\b{re.escape(old)}\b", new, text)
+    print(text, end="")
 
 
 if __name__ == "__main__":

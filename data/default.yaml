@@ -66,3 +66,304 @@ zones:
     keys: {increase: T, decrease: G}
     range: [-0.3, 0.3]
     rate: 0.6
+
+# --- muscles, action units and expressions (issue 4) ---
+# The standard rig (python -m benchmarks.muscle_rig --scale 1 --lids skin --eyes 'eye_R;eye_L'
+# --jaw-rigid mouth --alias ...), tuned on ICT-FaceKit and placed by this head's landmarks.
+action_units: facs.yaml
+expressions: facs.yaml
+muscles:
+  - name: frontalis_inner_R
+    type: sheet
+    fibres: 4
+    attachments: [{at: forehead_center, offset: [-0.79, 1.98, 0.78]}, {at: forehead_center, offset: [-5.51, 2.39, -0.51]}]
+    insertions: [{at: brow_R_inner, offset: [-0.29, -0.11, 1.92]}, {at: brow_R_inner, offset: [-3.08, 1.52, 0.48]}]
+    angle: 31.88
+    falloff_start: 1
+    falloff_end: 1.4
+    strength: 0.14
+    slide: true
+  - name: frontalis_inner_L
+    type: sheet
+    fibres: 4
+    attachments: [{at: forehead_center, offset: [0.79, 1.98, 0.78]}, {at: forehead_center, offset: [5.51, 2.39, -0.51]}]
+    insertions: [{at: brow_L_inner, offset: [0.29, -0.11, 1.92]}, {at: brow_L_inner, offset: [3.08, 1.52, 0.48]}]
+    angle: 31.88
+    falloff_start: 1
+    falloff_end: 1.4
+    strength: 0.14
+    slide: true
+  - name: frontalis_outer_R
+    type: sheet
+    fibres: 4
+    attachments: [{at: forehead_center, offset: [-3.04, 2.98, -1.61]}, {at: forehead_center, offset: [-7.92, 1.65, -3.6]}]
+    insertions: [{at: brow_R_mid, offset: [-0.64, 0.19, 1.32]}, {at: brow_R_outer, offset: [0.77, 0.33, 1.12]}]
+    angle: 34.01
+    falloff_start: 1
+    falloff_end: 1.25
+    strength: 0.14
+    slide: true
+  - name: frontalis_outer_L
+    type: sheet
+    fibres: 4
+    attachments: [{at: forehead_center, offset: [3.04, 2.98, -1.61]}, {at: forehead_center, offset: [7.92, 1.65, -3.6]}]
+    insertions: [{at: brow_L_mid, offset: [0.64, 0.19, 1.32]}, {at: brow_L_outer, offset: [-0.77, 0.33, 1.12]}]
+    angle: 34.01
+    falloff_start: 1
+    falloff_end: 1.25
+    strength: 0.14
+    slide: true
+  - name: corrugator_R
+    type: linear
+    attachment: {at: glabella, offset: [4.32, -6.8, 7.24]}
+    insertion: {at: brow_R_mid, offset: [-3.07, 0.51, 7.73]}
+    angle: 43.35
+    strength: 0.11
+    slide: true
+  - name: corrugator_L
+    type: linear
+    attachment: {at: glabella, offset: [-4.32, -6.8, 7.24]}
+    insertion: {at: brow_L_mid, offset: [3.07, 0.51, 7.73]}
+    angle: 43.35
+    strength: 0.11
+    slide: true
+  - name: orbicularis_oculi_R
+    type: sphincter
+    center: {at: eye_R_center, offset: [-1.79, 0.41, -0.67]}
+    width: 6.14
+    height: 14
+    depth: 4
+    inner: 0.34
+    strength: 0.45
+    protrude: 0.23
+    sector: [209.64, 303.99]
+  - name: orbicularis_oculi_L
+    type: sphincter
+    center: {at: eye_L_center, offset: [1.79, 0.41, -0.67]}
+    width: 6.14
+    height: 14
+    depth: 4
+    inner: 0.34
+    strength: 0.45
+    protrude: 0.23
+    sector: [-123.99, -29.64]
+  - name: levator_nasi_R
+    type: linear
+    attachment: {at: eye_R_inner_corner, offset: [-0.03, 4.27, 3.17]}
+    insertion: {at: nostril_R, offset: [-2.34, 0.46, -0.24]}
+    angle: 29.39
+    strength: 0.11
+    slide: true
+  - name: levator_nasi_L
+    type: linear
+    attachment: {at: eye_L_inner_corner, offset: [0.03, 4.27, 3.17]}
+    insertion: {at: nostril_L, offset: [2.34, 0.46, -0.24]}
+    angle: 29.39
+    strength: 0.11
+    slide: true
+  - name: levator_labii_R
+    type: linear
+    attachment: {at: eye_R_center, offset: [0.01, 1.11, 2.25]}
+    insertion: {at: upper_lip_center, offset: [-2.64, 1.04, -1.56]}
+    angle: 31.87
+    strength: 0.11
+    slide: true
+  - name: levator_labii_L
+    type: linear
+    attachment: {at: eye_L_center, offset: [-0.01, 1.11, 2.25]}
+    insertion: {at: upper_lip_center, offset: [2.64, 1.04, -1.56]}
+    angle: 31.87
+    strength: 0.11
+    slide: true
+  - name: zygomatic_minor_R
+    type: linear
+    attachment: {at: cheekbone_R, offset: [0, 0, -0.5]}
+    insertion: {at: upper_lip_center, offset: [-1.7, -0.3, -0.5]}
+    angle: 25
+    strength: 0.12
+    slide: true
+  - name: zygomatic_minor_L
+    type: linear
+    attachment: {at: cheekbone_L, offset: [-0, 0, -0.5]}
+    insertion: {at: upper_lip_center, offset: [1.7, -0.3, -0.5]}
+    angle: 25
+    strength: 0.12
+    slide: true
+  - name: zygomatic_major_R
+    type: linear
+    attachment: {at: zygomatic_origin_R, offset: [-1.86, 2.19, -3.25]}
+    insertion: {at: lip_corner_R, offset: [-0.71, 0.49, -1.39]}
+    angle: 26.1
+    strength: 0.19
+  - name: zygomatic_major_L
+    type: linear
+    attachment: {at: zygomatic_origin_L, offset: [1.86, 2.19, -3.25]}
+    insertion: {at: lip_corner_L, offset: [0.71, 0.49, -1.39]}
+    angle: 26.1
+    strength: 0.19
+  - name: buccinator_R
+    type: linear
+    attachment: {at: lip_corner_R, offset: [-0.81, 2.04, -3.48]}
+    insertion: {at: lip_corner_R, offset: [-0.04, -0.62, -0.18]}
+    angle: 24.97
+    strength: 0.19
+  - name: buccinator_L
+    type: linear
+    attachment: {at: lip_corner_L, offset: [0.81, 2.04, -3.48]}
+    insertion: {at: lip_corner_L, offset: [0.04, -0.62, -0.18]}
+    angle: 24.97
+    strength: 0.19
+  - name: risorius_R
+    type: linear
+    attachment: {at: lip_corner_R, offset: [-5.2, -1.39, -4.49]}
+    insertion: {at: lip_corner_R, offset: [-0.3, -0.17, -0.86]}
+    angle: 19.9
+    strength: 0.14
+  - name: risorius_L
+    type: linear
+    attachment: {at: lip_corner_L, offset: [5.2, -1.39, -4.49]}
+    insertion: {at: lip_corner_L, offset: [0.3, -0.17, -0.86]}
+    angle: 19.9
+    strength: 0.14
+  - name: depressor_anguli_R
+    type: linear
+    attachment: {at: chin, offset: [-5.3, -2.17, -2.24]}
+    insertion: {at: lip_corner_R, offset: [-0.59, -0, -0.25]}
+    angle: 16.27
+    strength: 0.07
+    slide: true
+  - name: depressor_anguli_L
+    type: linear
+    attachment: {at: chin, offset: [5.3, -2.17, -2.24]}
+    insertion: {at: lip_corner_L, offset: [0.59, -0, -0.25]}
+    angle: 16.27
+    strength: 0.07
+    slide: true
+  - name: depressor_labii_R
+    type: linear
+    attachment: {at: chin, offset: [-1.22, -0.94, -2.4]}
+    insertion: {at: lower_lip_center, offset: [-1.68, -2.65, 0.59]}
+    angle: 54.76
+    strength: 0.16
+    slide: true
+  - name: depressor_labii_L
+    type: linear
+    attachment: {at: chin, offset: [1.22, -0.94, -2.4]}
+    insertion: {at: lower_lip_center, offset: [1.68, -2.65, 0.59]}
+    angle: 54.76
+    strength: 0.16
+    slide: true
+  - name: lid_upper_R
+    type: eyelid
+    center: eye_R_center
+    lid: lid_R_upper
+    closed_at: {at: lid_R_lower, offset: [0, 0.1, 0]}
+    radius: eye_radius
+    range: [-0.6, 1]
+    margin: 32.25
+    hold: 10.91
+    reach: 17.16
+    shell: 1.39
+    objects: [skin]
+  - name: lid_upper_L
+    type: eyelid
+    center: eye_L_center
+    lid: lid_L_upper
+    closed_at: {at: lid_L_lower, offset: [-0, 0.1, 0]}
+    radius: eye_radius
+    range: [-0.6, 1]
+    margin: 32.25
+    hold: 10.91
+    reach: 17.16
+    shell: 1.39
+    objects: [skin]
+  - name: lid_lower_R
+    type: eyelid
+    center: eye_R_center
+    lid: lid_R_lower
+    closed_at: {at: lid_R_upper, offset: [0, -0.1, 0]}
+    radius: eye_radius
+    overshoot: 0.7
+    margin: 12.05
+    hold: 0
+    reach: 68.92
+    shell: 2.24
+    objects: [skin]
+  - name: lid_lower_L
+    type: eyelid
+    center: eye_L_center
+    lid: lid_L_lower
+    closed_at: {at: lid_L_upper, offset: [-0, -0.1, 0]}
+    radius: eye_radius
+    overshoot: 0.7
+    margin: 12.05
+    hold: 0
+    reach: 68.92
+    shell: 2.24
+    objects: [skin]
+  - name: procerus
+    type: linear
+    attachment: {at: nose_bridge, offset: [0, -1.2, 0.2]}
+    insertion: {at: glabella, offset: [0, 0.8, 0]}
+    angle: 35
+    strength: 0.12
+    slide: true
+  - name: mentalis
+    type: linear
+    attachment: {at: lower_lip_center, offset: [0.11, 7.95, 5.25]}
+    insertion: {at: chin, offset: [0.14, 0.47, 9.69]}
+    angle: 65.13
+    strength: 0.22
+    slide: true
+  - name: orbicularis_oris
+    type: sphincter
+    center: mouth_center
+    width: 6.6
+    height: 4.6
+    depth: 3
+    inner: 0.55
+    strength: 0.22
+    protrude: 0.15
+  - name: lips_pucker
+    type: sphincter
+    center: mouth_center
+    width: 12
+    height: 5.07
+    depth: 3
+    inner: -0
+    strength: 0.15
+    protrude: 1.79
+  - name: jaw
+    type: jaw
+    pivot: jaw_pivot_R
+    mouth: mouth_center
+    angle: 25
+    blend: [-1, 6]
+    fade: [40, 75]
+    rigid: [mouth]
+  - name: gaze_yaw_R
+    type: gaze
+    objects: [eye_R]
+    center: eye_R_center
+    angle: 30
+    range: [-1, 1]
+  - name: gaze_yaw_L
+    type: gaze
+    objects: [eye_L]
+    center: eye_L_center
+    angle: 30
+    range: [-1, 1]
+  - name: gaze_pitch_R
+    type: gaze
+    objects: [eye_R]
+    center: eye_R_center
+    angle: 25
+    axis: [-1, 0, 0]
+    range: [-1, 1]
+  - name: gaze_pitch_L
+    type: gaze
+    objects: [eye_L]
+    center: eye_L_center
+    angle: 25
+    axis: [-1, -0, -0]
+    range: [-1, 1]

@@ -22,16 +22,16 @@ action_units:
     L: {corrugator_L: 1.0}
   AU5:
     name: upper lid raiser
-    R: {lid_upper_R: -0.3}
-    L: {lid_upper_L: -0.3}
+    R: {lid_upper_R: -0.5}
+    L: {lid_upper_L: -0.5}
   AU6:
     name: cheek raiser
     R: {orbicularis_oculi_R: 1.0, lid_lower_R: 0.15}
     L: {orbicularis_oculi_L: 1.0, lid_lower_L: 0.15}
   AU7:
     name: lid tightener
-    R: {lid_lower_R: 0.5, lid_upper_R: 0.12, orbicularis_oculi_R: 0.25}
-    L: {lid_lower_L: 0.5, lid_upper_L: 0.12, orbicularis_oculi_L: 0.25}
+    R: {lid_lower_R: 0.6, lid_upper_R: 0.12, orbicularis_oculi_R: 0.25}
+    L: {lid_lower_L: 0.6, lid_upper_L: 0.12, orbicularis_oculi_L: 0.25}
   AU9:
     name: nose wrinkler
     muscles: {procerus: 0.5}
@@ -131,10 +131,10 @@ action_units:
 # Presets: thesis table 1.2 for the first five, tuned against its chapter 1.2.1 descriptions and the renders in
 # docs/images; disgust and contempt from the same chapter (asymmetric raised upper lip; one-sided smile).
 expressions:
-  surprise: {AU1: 1.0, AU2: 1.0, AU5: 1.0, AU26: 0.8, AU25: 0.6, AU16: 0.2, AU20: 0.1, AU15: 0.1}
+  surprise: {AU1: 1.0, AU2: 1.0, AU5: 1.0, AU26: 0.6, AU25: 0.6, AU16: 0.2, AU20: 0.1, AU15: 0.1}
   fear: {AU1: 1.0, AU2: 0.5, AU4: 0.6, AU5: 1.0, AU7: 0.2, AU20: 1.0, AU25: 0.6, AU26: 0.3, AU15: 0.2}
   anger: {AU4: 1.0, AU7: 0.9, AU5: 0.3, AU9: 0.3, AU10: 0.5, AU23: 0.6, AU17: 0.4, AU20: 0.2, AU26: 0.1}
-  joy: {AU6: 0.9, AU12: 1.0, AU25: 0.4, AU26: 0.15, AU14: 0.2, AU1: 0.1}
+  joy: {AU6: 0.6, AU12: 1.0, AU25: 0.4, AU26: 0.15, AU14: 0.2, AU1: 0.1}
   sadness: {AU1: 1.0, AU4: 0.6, AU15: 1.0, AU17: 0.6, AU41: 0.3, AU23: 0.2}
-  disgust: {AU9: 1.0, AU10: 0.7, AU10R: 0.4, AU4: 0.4, AU15: 0.3, AU16: 0.2, AU17: 0.5, AU25: 0.2}
+  disgust: {AU9: 0.6, AU10: 0.4, AU10R: 0.3, AU4: 0.4, AU15: 0.3, AU16: 0.2, AU17: 0.5, AU25: 0.2}
   contempt: {AU12R: 0.6, AU14R: 1.0, AU2R: 0.2}

@@ -69,6 +69,13 @@ class KeyState:
 
 
 @dataclass
+class KeyEvents:
+    """Keys pressed since the last frame (for plugins' own bindings); cleared after every frame."""
+
+    pressed: list[str] = field(default_factory=list)
+
+
+@dataclass
 class SceneState:
     scene: Scene
     context: BuildContext
@@ -87,6 +94,8 @@ class DeformState:
 class RenderSettings:
     mode: str = "textured"  # textured | wireframe | clay
     show_zones: bool = False
+    show_selection: bool = False  # draw the vertices selected by ``highlight``
+    highlight: str | None = None  # the zone/muscle being edited (last key used, or last reloaded)
     background: tuple[float, float, float] = (0.16, 0.17, 0.19)
 
 

@@ -29,6 +29,7 @@ class BuildContext:
     file: str
     default_objects: list[str]
     zone_objects: dict[str, np.ndarray] = field(default_factory=dict)  # flat OBJ objects used as zone corners
+    _coords: dict[tuple[str, ...], tuple] = field(default_factory=dict, repr=False, compare=False)
 
     def point(self, ref: PointRef) -> np.ndarray:
         return np.asarray(ref.resolve(self.landmarks, self.file), dtype=np.float64)
@@ -42,8 +43,20 @@ class BuildContext:
     def candidates(self, objects: list[str] | None) -> np.ndarray:
         return self.mesh.positions_of(objects or self.default_objects)
 
+    def candidate_coords(self, objects: list[str] | None) -> tuple[np.ndarray, np.ndarray]:
+        """Candidates and their rest positions in the scene frame, cached: every zone of a scene asks for the
+        same ones, and at 1M positions the gather + frame change cost more than the zone test itself."""
+        key = tuple(objects or self.default_objects)
+        cached = self._coords.get(key)
+        if cached is None or cached[2] is not self.mesh.rest:
+            index = self.candidates(objects)
+            cached = (index, self.to_frame(self.mesh.rest[index]), self.mesh.rest)
+            self._coords[key] = cached
+        return cached[0], cached[1]
+
     def to_frame(self, points: np.ndarray) -> np.ndarray:
-        return points @ self.mesh.frame.T
+        # A contiguous matrix: matmul with a transposed 3x3 view is ~5x slower on (N, 3) arrays.
+        return points @ np.ascontiguousarray(self.mesh.frame.T)
 
     def from_frame(self, vectors: np.ndarray) -> np.ndarray:
         return vectors @ self.mesh.frame
@@ -115,13 +128,16 @@ def _zone_corners(params: dict[str, Any], ctx: BuildContext, count: int) -> np.n
 
 
 def _select(params: dict[str, Any], ctx: BuildContext, shape: str, corners: np.ndarray) -> np.ndarray:
-    index = ctx.candidates(params["objects"])
-    coords = ctx.to_frame(ctx.mesh.rest[index])
-    mask = select(shape, coords, corners, params["depth_pad"])
+    index, coords = ctx.candidate_coords(params["objects"])
+    # Broad phase: only candidates inside the corners' box in the front plane can pass the zone test.
+    lo, hi = corners[:, :2].min(axis=0), corners[:, :2].max(axis=0)
+    near = np.nonzero((coords[:, 0] >= lo[0]) & (coords[:, 0] <= hi[0]) & (coords[:, 1] >= lo[1])
+                      & (coords[:, 1] <= hi[1]))[0]
+    mask = select(shape, coords[near], corners, params["depth_pad"])
     if not mask.any():
         raise ctx.fail("the zone selects no vertex of the mesh (check its corners, depth and 'objects')",
                        params["__line__"])
-    return index[mask]
+    return index[near[mask]]
 
 
 def _rectangle(params: dict[str, Any], ctx: BuildContext) -> Basis:

@@ -16,6 +16,11 @@ from typing import Any, TypeVar
 import esper
 
 log = logging.getLogger("mimika")
+if not log.handlers:  # messages go to stderr as 'mimika: …' unless the host configures logging itself
+    _handler = logging.StreamHandler()
+    _handler.setFormatter(logging.Formatter("mimika: %(message)s"))
+    log.addHandler(_handler)
+    log.propagate = False
 T = TypeVar("T")
 _world_ids = itertools.count()
 
@@ -27,6 +32,7 @@ class System:
     before: tuple[str, ...] = ()
     after: tuple[str, ...] = ()
     plugin: bool = False  # plugins are isolated: an exception disables them instead of stopping the app
+    keys: dict[str, str] = {}  # key name -> what it does, for the HUD and clash checks; read KeyEvents
 
     def start(self, app: App) -> None:
         """Called once, before the first update."""
@@ -68,8 +74,12 @@ class App:
             system.name = type(system).__name__
         if any(s.name == system.name for s in self.systems):
             raise ValueError(f"a system named '{system.name}' is already added")
+        try:
+            self._order = schedule([*self.systems, system])
+        except ValueError:
+            self._order = None
+            raise
         self.systems.append(system)
-        self._order = None
         if self.started:
             self._guard(system, "start", lambda: system.start(self))
 

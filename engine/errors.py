@@ -38,5 +38,11 @@ class GLUnavailableError(MimikaError):
 
 def did_you_mean(word: str, choices: Iterable[str]) -> str:
     """A ' (did you mean 'x'?)' suffix, or '' when nothing is close."""
-    close = difflib.get_close_matches(word, list(choices), n=1, cutoff=0.6)
-    return f" (did you mean '{close[0]}'?)" if close else ""
+    options = list(dict.fromkeys(choices))
+    close = difflib.get_close_matches(word, options, n=len(options) or 1, cutoff=0.6)
+    if not close:
+        return ""
+    # difflib breaks ties by reverse string order ('y' -> '-y'); prefer the earlier choice ('+y') instead
+    score = {c: difflib.SequenceMatcher(None, word, c).ratio() for c in close}
+    best = max(score.values())
+    return f" (did you mean '{next(c for c in options if score.get(c) == best)}'?)"

@@ -13,6 +13,7 @@ of those merged in order, later entries replacing earlier ones of the same name.
 from __future__ import annotations
 
 import json
+import math
 import re
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
@@ -24,6 +25,7 @@ from engine.schema import Ctx, Field, check_mapping
 from engine.yamlio import LineDict, LineList, atomic_write_bytes, load_yaml, parse_yaml
 
 SIDES = ("R", "L")
+LIBRARY_SECTIONS = {"action_units", "expressions"}
 EXPRESSION_PREFIX = "expression "
 NAME_RE = re.compile(r"^[A-Za-z_][A-Za-z0-9_.-]*$")
 
@@ -158,8 +160,12 @@ def _sources(value: Any, section: str, base: Path, file: str,
         if isinstance(item, LineDict):
             out.append((item, file, None))
             continue
-        path = (base / item).resolve()
-        if not path.is_file():
+        try:
+            path = (base / item).resolve()
+            found = path.is_file()
+        except (OSError, ValueError):  # a name the OS cannot use (too long, a NUL byte) is not there either
+            path, found = base / item[:80], False
+        if not found:
             raise SceneError(f"'{section}' file '{item}' not found (looked for {path})", file, where)
         doc = load_yaml(path)
         if doc is None:
@@ -167,8 +173,8 @@ def _sources(value: Any, section: str, base: Path, file: str,
             doc.line, doc.key_lines = 1, {}
         if not isinstance(doc, LineDict):
             raise SceneError(f"a '{section}' file must hold a mapping of names", path, 1)
-        if section in doc:
-            doc = doc[section]
+        if LIBRARY_SECTIONS & set(doc):  # a library file with sections: take ours (maybe absent)
+            doc = doc.get(section)
             if doc is None:
                 continue
             if not isinstance(doc, LineDict):
@@ -186,8 +192,8 @@ def _weights(ctx: Ctx, node: Any, what: str, deformers: list[str]) -> dict[str, 
         if name not in deformers:
             raise ctx.fail(f"{what} names '{name}', which is no zone or muscle of the scene"
                            f"{did_you_mean(name, deformers)}", line)
-        if isinstance(value, bool) or not isinstance(value, int | float):
-            raise ctx.fail(f"the weight of '{name}' in {what} must be a number, got {value!r}", line)
+        if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
+            raise ctx.fail(f"the weight of '{name}' in {what} must be a number (not inf or NaN), got {value!r}", line)
         out[name] = float(value)
     return out
 
@@ -231,9 +237,9 @@ def load_facs(action_units: Any, expressions: Any, base: Path, file: str, lines:
                                    "intensities, e.g. {AU6: 0.8, AU12: 1}", line)
                 terms = {}
                 for term, value in node.items():
-                    if isinstance(value, bool) or not isinstance(value, int | float):
-                        raise ctx.fail(f"the intensity of '{term}' in expression '{name}' must be a number, "
-                                       f"got {value!r}", node.line_of(term))
+                    if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
+                        raise ctx.fail(f"the intensity of '{term}' in expression '{name}' must be a number "
+                                       f"(not inf or NaN), got {value!r}", node.line_of(term))
                     terms[term] = float(value)
                 facs.expressions[name] = Expression(name, terms, src, line, dict(node.key_lines))
     for ex in facs.expressions.values():  # every term must resolve, and no expression may include itself
@@ -250,9 +256,12 @@ def parse_assignments(text: str, option: str) -> tuple[str, float]:
     if not sep:
         return name, 1.0
     try:
-        return name, float(value)
+        number = float(value)
     except ValueError:
         raise UsageError(f"intensity '{value}' of '{name}' is not a number", option) from None
+    if not math.isfinite(number):  # NaN would pass every range clamp unnoticed
+        raise UsageError(f"intensity '{value}' of '{name}' must be a finite number", option)
+    return name, number
 
 
 # --- saving a face as a named expression (keeps the rest of the file, comments included) -----------------------
@@ -324,3 +333,16 @@ def save_expression(path: Path | str, name: str, values: Mapping[str, float]) ->
     if not isinstance(saved, LineDict) or name not in saved:
         raise SceneError(f"could not add expression '{name}' to this file's layout; edit it by hand", path)
     atomic_write_bytes(path, new_text.encode("utf-8"))
+
+
+def apply_face(facs: Facs, terms: Mapping[str, float], fail: Fail | None = None, reset: bool = True) -> dict:
+    """Set the current app's contractions to the face ``terms`` describe (from neutral unless ``reset`` is
+    False); values are clamped to each deformer's range. Returns the resolved contractions."""
+    from engine import world  # the ECS side; imported here because world imports the scene module
+
+    values = facs.resolve(terms, fail)
+    if reset:
+        world.reset()
+    for name, value in values.items():
+        world.set_contraction(name, value)
+    return values

@@ -45,7 +45,11 @@ class MeshData:
     def positions_of(self, parts: list[str]) -> np.ndarray:
         if not parts:
             return np.zeros(0, dtype=np.int64)
-        return np.unique(np.concatenate([self.part_positions[p] for p in parts]))
+        if len(set(parts)) == 1:
+            return self.part_positions[parts[0]]  # already sorted and unique
+        # sort + neighbour test, not np.unique: numpy 2.x's hash-based unique is ~50x slower here (benchmarks/)
+        merged = np.sort(np.concatenate([self.part_positions[p] for p in parts]))
+        return merged[np.concatenate([[True], merged[1:] != merged[:-1]])]
 
 
 def face_normal_sums(positions: np.ndarray, triangles: np.ndarray) -> np.ndarray:

@@ -165,11 +165,14 @@ def _sphincter(params: dict[str, Any], ctx: BuildContext) -> Basis:
     radii = (params["width"] / 2.0, params["height"] / 2.0)
     index = ctx.candidates(params["objects"])
     coords = ctx.to_frame(ctx.mesh.rest[index])
-    # the depth test of the thesis zones: only skin near the centre's depth, never the back of the head
-    near = np.abs(coords[:, 2] - center[2]) <= params["depth"]
-    index, coords = index[near], coords[near]
+    # the depth test of the thesis zones, softened: full effect within 60 % of 'depth' of the centre's depth,
+    # none beyond it (a hard cut would leave a crease where the cheek curves away)
+    dz = np.abs(coords[:, 2] - center[2])
+    near = dz <= params["depth"]
+    index, coords, dz = index[near], coords[near], dz[near]
+    t = np.clip((dz - 0.6 * params["depth"]) / (0.4 * params["depth"]), 0.0, 1.0)
     delta = sphincter_delta(coords, center, radii, params["inner"], params["strength"], params["protrude"],
-                            params["sector"])
+                            params["sector"]) * (1.0 - t * t * (3.0 - 2.0 * t))[:, None]
     return _basis(params, ctx, index, ctx.from_frame(delta))
 
 
@@ -214,7 +217,8 @@ register(DeformerType(
      "width": Field("float", "full width of the elliptical region (along the scene's right axis)", required=True,
                     extra={"positive": True}),
      "height": Field("float", "full height of the region (along up)", required=True, extra={"positive": True}),
-     "depth": Field("float", "only vertices within this distance of the centre's depth", required=True,
+     "depth": Field("float", "vertices within this distance of the centre's depth (fading out over the "
+                    "last 40 %)", required=True,
                     extra={"positive": True}),
      "inner": Field("float", "elliptical radius (0-1) inside which the weight is 1", default=0.0,
                     extra={"min": 0.0, "max": 0.99}),

@@ -48,6 +48,9 @@ class ObjData:
     warnings: list[str]
 
 
+MAX_COORDINATE = 1e9
+
+
 def _floats(path: Path, line_no: int, values: list[str], count: int, what: str) -> list[float]:
     if len(values) < count:
         raise SceneError(f"'{what}' needs {count} numbers, got {len(values)}", path, line_no)
@@ -57,6 +60,10 @@ def _floats(path: Path, line_no: int, values: list[str], count: int, what: str) 
         raise SceneError(f"'{what}' has a value that is not a number: {' '.join(values)}", path, line_no) from None
     if not all(math.isfinite(v) for v in out):
         raise SceneError(f"'{what}' has a NaN or infinite coordinate: {' '.join(values)}", path, line_no)
+    if not all(abs(v) <= MAX_COORDINATE for v in out):
+        # float32 on the GPU, and squared lengths in normals and selection, overflow long before float64 does
+        raise SceneError(f"'{what}' has a value beyond ±{MAX_COORDINATE:g}: {' '.join(values)} "
+                         "(check the file's units)", path, line_no)
     return out
 
 
@@ -96,8 +103,8 @@ def read_obj(path: Path) -> ObjData:
         if tag == "v":
             positions.append(_floats(path, line_no, values, 3, "v"))
         elif tag == "vt":
-            uv = _floats(path, line_no, values, 1, "vt")
-            uvs.append([uv[0], float(values[1]) if len(values) > 1 else 0.0])
+            uv = _floats(path, line_no, values, min(len(values), 2) or 1, "vt")  # v is optional (0)
+            uvs.append([uv[0], uv[1] if len(uv) > 1 else 0.0])
         elif tag == "f":
             if len(values) < 3:
                 raise SceneError(f"a face needs at least 3 vertices, got {len(values)}", path, line_no)

@@ -5,6 +5,7 @@ Every check reports ``file:line: message``. Unknown keys are errors. See docs/sc
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -120,21 +121,37 @@ class Scene:
     warnings: list[str]
 
 
+def is_file(path: Path, folder: bool = False) -> bool:
+    """``Path.is_file`` (or ``is_dir``) that reports unusable names (too long, a NUL byte) as absent instead
+    of raising."""
+    try:
+        return path.is_dir() if folder else path.is_file()
+    except (OSError, ValueError):
+        return False
+
+
+def resolve_path(base: Path, name: str, file: str, line: int | None, what: str) -> Path:
+    """``base / name`` made absolute; a name the OS cannot use becomes a SceneError at the key's line."""
+    try:
+        return (base / name).resolve()
+    except (OSError, ValueError) as exc:
+        raise SceneError(f"{what} path '{name[:80]}' cannot be used: {exc}", file, line) from None
+
+
 def _load_landmarks(path: Path, scene_file: str, line: int) -> dict[str, Any]:
-    if not path.is_file():
+    if not is_file(path):
         raise SceneError(f"landmarks file '{path}' not found", scene_file, line)
     data = load_yaml(path)
     if not isinstance(data, LineDict):
         raise SceneError("a landmarks file must map names to [x, y, z] points or numbers", path, 1)
     out: dict[str, Any] = {}
     for name, value in data.items():
-        if isinstance(value, int | float) and not isinstance(value, bool):
-            out[name] = float(value)
-        elif (isinstance(value, list) and len(value) == 3
-              and all(isinstance(v, int | float) and not isinstance(v, bool) for v in value)):
-            out[name] = tuple(float(v) for v in value)
-        else:
+        numbers = value if isinstance(value, list) and len(value) == 3 else [value]
+        if not all(isinstance(v, int | float) and not isinstance(v, bool) for v in numbers):
             raise SceneError(f"landmark '{name}' must be [x, y, z] or a number", path, data.line_of(name))
+        if not all(math.isfinite(v) for v in numbers):  # a NaN corner would silently select nothing
+            raise SceneError(f"landmark '{name}' must be finite, got {value}", path, data.line_of(name))
+        out[name] = tuple(float(v) for v in numbers) if isinstance(value, list) else float(value)
     return out
 
 
@@ -195,10 +212,12 @@ def load_scene_spec(path: Path | str, reserved_keys: dict[str, str] | None = Non
     if AXES[up][0] * AXES[front][0] + AXES[up][1] * AXES[front][1] + AXES[up][2] * AXES[front][2] != 0:
         raise ctx.fail(f"'up' ({up}) and 'front' ({front}) must be different, perpendicular axes",
                        doc["mesh"].line_of("front"))
-    obj_path = (path.parent / mesh["obj"]).resolve()
+    obj_path = resolve_path(path.parent, mesh["obj"], file, doc["mesh"].line_of("obj"), "'obj'")
     landmarks: dict[str, Any] = {}
     if top["landmarks"] is not None:
-        landmarks = _load_landmarks((path.parent / top["landmarks"]).resolve(), file, doc.line_of("landmarks"))
+        line = doc.line_of("landmarks")
+        landmarks = _load_landmarks(resolve_path(path.parent, top["landmarks"], file, line, "'landmarks'"), file,
+                                    line)
     cam = CameraSpec()
     if top["camera"] is not None:
         cv = check_mapping(ctx, top["camera"], CAMERA_FIELDS, "'camera'")
@@ -250,15 +269,23 @@ def zone_object_names(spec: SceneSpec) -> set[str]:
 def build_scene(spec: SceneSpec, obj: ObjData | None = None) -> Scene:
     """Load the OBJ, build the render mesh and every deformer's basis."""
     if obj is None:
-        if not spec.obj_path.is_file():
-            raise SceneError(f"OBJ file '{spec.obj_path}' not found", spec.path, spec.lines.get("mesh.obj"))
+        if not is_file(spec.obj_path):
+            problem = "is a folder, not a file" if is_file(spec.obj_path, folder=True) else "not found"
+            raise SceneError(f"OBJ file '{spec.obj_path}' {problem}", spec.path, spec.lines.get("mesh.obj"))
         obj = read_obj(spec.obj_path)
     zone_parts = zone_object_names(spec)
     draw = spec.draw if spec.draw is not None else [p for p in obj.parts if p not in zone_parts]
     _check_parts(spec, obj, draw, "draw")
+    if not any(obj.parts[name].materials for name in draw):  # build_mesh needs at least one triangle
+        raise SceneError(f"nothing to draw: the objects drawn ({', '.join(draw) or 'none'}) have no faces",
+                         spec.path, spec.lines.get("mesh.draw", spec.lines["mesh"]))
     select = spec.select if spec.select is not None else draw
     _check_parts(spec, obj, select, "select")
     mesh = build_mesh(obj, draw, spec.up, spec.front)
+    if not mesh.size > 0.0:  # the camera distance and every tolerance are multiples of the size
+        raise SceneError("the drawn mesh has no extent: all its vertices are at the same point", obj.path)
+    if spec.camera.target is not None:  # checked here so 'mimika check' reports it, not only the editor
+        spec.camera.target.resolve(spec.landmarks, str(spec.path))
     zone_objects = {name: obj.positions[part.corners_v and list(dict.fromkeys(part.corners_v))]
                     for name, part in obj.parts.items() if name in zone_parts}
     ctx = BuildContext(mesh, spec.landmarks, str(spec.path), select, zone_objects)
@@ -267,6 +294,11 @@ def build_scene(spec: SceneSpec, obj: ObjData | None = None) -> Scene:
 
 
 def build_deformer(spec: DeformerSpec, ctx: BuildContext) -> Basis:
+    parts = ctx.mesh.part_positions
+    for name in spec.params.get("objects") or []:  # before the kernel, which would fail on a KeyError
+        if name not in parts:
+            raise ctx.fail(f"'objects' names '{name}', but the OBJ has: {', '.join(parts)}{did_you_mean(name, parts)}",
+                           spec.params.get("__lines__", {}).get("objects", spec.line))
     basis = REGISTRY[spec.type].build(spec.params, ctx)
     if basis.delta is not None and not np.all(np.isfinite(basis.delta)):
         raise ctx.fail(f"'{spec.name}' produced non-finite displacements; check its geometry", spec.line)

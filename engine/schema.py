@@ -18,7 +18,7 @@ class PointRef:
     xyz: tuple[float, float, float] | None = None
     landmark: str | None = None
     offset: tuple[float, float, float] = (0.0, 0.0, 0.0)
-    line: int = 0
+    line: int = field(default=0, compare=False)  # so moving a line in the file is not a change of the point
 
     def resolve(self, landmarks: dict[str, tuple[float, float, float]], file: str) -> tuple[float, float, float]:
         if self.xyz is not None:
@@ -28,6 +28,9 @@ class PointRef:
             hint = did_you_mean(self.landmark, landmarks) if landmarks else " (the scene has no landmarks file)"
             raise SceneError(f"unknown landmark '{self.landmark}'{hint}", file, self.line)
         base = landmarks[self.landmark]
+        if not isinstance(base, tuple):
+            raise SceneError(f"landmark '{self.landmark}' is a number; a point [x, y, z] is needed here", file,
+                             self.line)
         return (base[0] + self.offset[0], base[1] + self.offset[1], base[2] + self.offset[2])
 
 
@@ -64,10 +67,20 @@ def _type_name(value: Any) -> str:
     return f"'{value}'"
 
 
+def _looks_numeric(text: str) -> bool:
+    try:
+        return math.isfinite(float(text))
+    except ValueError:
+        return False
+
+
 def _number(ctx: Ctx, key: str, value: Any, line: int, extra: dict[str, Any], integer: bool = False) -> float:
     if isinstance(value, bool) or not isinstance(value, int | float):
         expected = "an integer" if integer else "a number"
-        raise ctx.fail(f"'{key}' must be {expected}, got {_type_name(value)}", line)
+        hint = ""
+        if isinstance(value, str) and _looks_numeric(value):  # YAML 1.1 reads 1e-3 (no dot) as text
+            hint = f" (YAML reads '{value}' as text: write it with a dot, e.g. {value.replace('e', '.0e', 1)})"
+        raise ctx.fail(f"'{key}' must be {expected}, got {_type_name(value)}{hint}", line)
     if integer and not isinstance(value, int):
         raise ctx.fail(f"'{key}' must be an integer, got {_type_name(value)}", line)
     if not math.isfinite(value):

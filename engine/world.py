@@ -12,6 +12,7 @@ from engine.components import (
     DeformState,
     DeformZone,
     Input,
+    KeyEvents,
     KeyState,
     Mesh,
     Muscle,
@@ -36,6 +37,7 @@ def populate(app: App, scene: Scene) -> None:
             ctx.zone_objects[name] = scene.obj.positions[list(dict.fromkeys(part.corners_v))]
     app.insert(SceneState(scene, ctx))
     app.insert(KeyState())
+    app.insert(KeyEvents())
     app.insert(DeformState())
     app.insert(RenderSettings())
     esper.create_entity(Mesh(mesh))

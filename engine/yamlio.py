@@ -74,13 +74,19 @@ def load_yaml(path: Path) -> Any:
         text = Path(path).read_text(encoding="utf-8")
     except FileNotFoundError:
         raise SceneError("file not found", path) from None
-    except (OSError, UnicodeDecodeError) as exc:
+    except (OSError, UnicodeDecodeError, ValueError) as exc:  # ValueError: a NUL byte in the path
         raise SceneError(f"cannot read file: {exc}", path) from None
     return parse_yaml(text, path)
 
 
 def parse_yaml(text: str, path: Path | str) -> Any:
-    loader = _Loader(text)
+    try:
+        loader = _Loader(text)  # the reader rejects control characters here, before any parsing
+    except yaml.reader.ReaderError as exc:
+        line = text.count("\n", 0, exc.position) + 1 if isinstance(exc.position, int) else None
+        char = f"#x{exc.character:04x}" if isinstance(exc.character, int) else repr(exc.character)
+        raise SceneError(f"YAML syntax error: control character {char} is not allowed in YAML text", path,
+                         line) from None
     loader.name = str(path)
     try:
         return loader.get_single_data()

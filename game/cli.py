@@ -76,6 +76,11 @@ def cmd_check(args: argparse.Namespace) -> int:
     for d, basis in zip(spec.deformers, scene.bases, strict=True):
         keys = "/".join(k for k in (d.increase, d.decrease) if k) or "-"
         print(f"  {d.section[:-1]:<6} {d.name:<20} {d.type:<10} {basis.count:>6} vertices  keys {keys}")
+    facs = spec.facs
+    if facs.action_units or facs.expressions:
+        print(f"  {len(facs.action_units)} action units, {len(facs.expressions)} expressions:")
+        for line in facs.describe():
+            print(f"    {line}")
     return 0
 
 
@@ -87,7 +92,17 @@ def cmd_render(args: argparse.Namespace) -> int:
         raise UsageError(f"must be between 1 and 100000, got {args.frames}", "--frames")
     assignments = [parse_assignment(text, "--set") for text in args.set]
     out = Path(args.out)
-    check_output(out)
+    clip = out.suffix.lower() in (".gif", ".mp4")
+    if clip or args.turntable:
+        from game.animate import check_clip
+
+        check_clip(args, out, clip)
+    elif args.animate is None:
+        check_output(out)
+    else:
+        from game.faces import check_pattern
+
+        check_pattern(args.out)
 
     from engine.scene import load_scene
     from game.keymap import reserved
@@ -111,6 +126,14 @@ def cmd_render(args: argparse.Namespace) -> int:
     try:
         app = make_app(scene)
         add_gl_systems(app)
+        from engine.plugins import add_plugins
+
+        add_plugins(app, scene.spec.path, scene.spec.systems, trust=args.trust, entry_points=not args.no_plugins)
+        from game.faces import face_terms, pose
+
+        faces = face_terms(args.expression, args.au, scene.spec.facs)
+        if faces:
+            pose(scene.spec.facs, faces)
         for name, value in assignments:
             spec = scene.spec.deformer(name)
             if spec is not None and not spec.range[0] <= value <= spec.range[1]:
@@ -125,6 +148,22 @@ def cmd_render(args: argparse.Namespace) -> int:
         settings = app.get(RenderSettings)
         settings.mode = args.mode
         settings.show_zones = args.zones
+        if clip or args.turntable:
+            from game.animate import render_command_clip
+
+            print(render_command_clip(app, args, (width, height),
+                                      lambda: ((pose(scene.spec.facs, faces) if faces else None),
+                                               [set_contraction(n, v) for n, v in assignments])))
+            app.stop()
+            return 0
+        if args.animate is not None:
+            from game.faces import render_animation
+
+            count = render_animation(app, scene.spec.facs, args.animate, args.out, width, height, args.samples,
+                                     faces, assignments)
+            app.stop()
+            print(f"wrote {count} frames to {args.out}")
+            return 0
         pixels = render_offscreen(app, width, height, frames=args.frames, samples=args.samples)
         try:
             atomic_write_bytes(out, encode(pixels, out.suffix))
@@ -147,7 +186,8 @@ def cmd_edit(args: argparse.Namespace) -> int:
     from game.editor import run_editor
 
     width, height = parse_size(args.size)
-    return run_editor(scene, width, height, Path(args.screenshots), frames=args.frames)
+    return run_editor(scene, width, height, Path(args.screenshots), frames=args.frames, trust=args.trust,
+                      plugins=not args.no_plugins, faces_file=Path(args.faces))
 
 
 def cmd_head(args: argparse.Namespace) -> int:
@@ -170,13 +210,18 @@ class _Parser(argparse.ArgumentParser):
 def build_parser() -> argparse.ArgumentParser:
     common = argparse.ArgumentParser(add_help=False)
     common.add_argument("--debug", action="store_true", help="show tracebacks for errors")
+    plugins = argparse.ArgumentParser(add_help=False)
+    plugins.add_argument("--trust", action="store_true",
+                         help="run the plugin systems the scene names (scene files cannot run code otherwise)")
+    plugins.add_argument("--no-plugins", action="store_true", help="do not load installed plugin systems")
     parser = _Parser(prog="mimika", description="A muscle-driven facial-expression editor.", parents=[common])
     sub = parser.add_subparsers(dest="command", parser_class=_Parser)
 
-    edit = sub.add_parser("edit", parents=[common], help="open the editor window (the default command)")
+    edit = sub.add_parser("edit", parents=[common, plugins], help="open the editor window (the default command)")
     edit.add_argument("scene", nargs="?", default=str(DEFAULT_SCENE), help="scene YAML (default: bundled head)")
     edit.add_argument("--size", default="1280x720", help="window size WxH (default 1280x720)")
     edit.add_argument("--screenshots", default="screenshots", help="folder for P screenshots")
+    edit.add_argument("--faces", default="expressions.yaml", help="YAML file F5 saves faces into")
     edit.add_argument("--frames", type=int, default=0, help=argparse.SUPPRESS)  # tests: quit after N frames
     edit.set_defaults(func=cmd_edit)
 
@@ -184,9 +229,9 @@ def build_parser() -> argparse.ArgumentParser:
     check.add_argument("scene", help="scene YAML")
     check.set_defaults(func=cmd_check)
 
-    render = sub.add_parser("render", parents=[common], help="render an image without a window")
+    render = sub.add_parser("render", parents=[common, plugins], help="render an image without a window")
     render.add_argument("scene", nargs="?", default=str(DEFAULT_SCENE), help="scene YAML")
-    render.add_argument("--out", required=True, help="output .png or .jpg")
+    render.add_argument("--out", required=True, help="output .png or .jpg; with --animate/--turntable also .gif, .mp4")
     render.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                         help="contraction of a zone or muscle (repeatable)")
     render.add_argument("--size", default="800x800", help="image size WxH (default 800x800)")
@@ -196,12 +241,26 @@ def build_parser() -> argparse.ArgumentParser:
     render.add_argument("--pitch", help="camera pitch in degrees (positive: from above)")
     render.add_argument("--frames", type=int, default=1, help="frames of the systems to run before capturing")
     render.add_argument("--samples", type=int, choices=(0, 2, 4, 8), default=4, help="multisampling")
+    render.add_argument("--expression", action="append", default=[], metavar="NAME[=I]",
+                        help="an expression preset of the scene, intensity I (default 1; repeatable)")
+    render.add_argument("--au", action="append", default=[], metavar="AU[=I]",
+                        help="a FACS action unit, e.g. AU12=0.8, AU12L for one side (repeatable)")
+    render.add_argument("--animate", metavar="TIMELINE.yaml",
+                        help="render a key-frame timeline; --out is then a pattern such as frames/f_%%04d.png")
+    render.add_argument("--turntable", action="store_true",
+                        help="turn the camera once around the head (over the timeline, or 4 s without one)")
+    render.add_argument("--fps", help="frames per second of a clip (default: the timeline's, else 30)")
     render.set_defaults(func=cmd_render)
 
     head = sub.add_parser("head", parents=[common], help="regenerate the bundled parametric head",
                           add_help=False)
     head.add_argument("rest", nargs=argparse.REMAINDER)
     head.set_defaults(func=cmd_head)
+
+    from game import dataset, export  # their options live with them (docs/export.md)
+
+    export.add_parser(sub, [common], str(DEFAULT_SCENE))
+    dataset.add_parser(sub, [common], str(DEFAULT_SCENE))
     return parser
 
 

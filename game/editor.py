@@ -1,39 +1,52 @@
 """The editor window: the scene's systems drive a pyglet window; keys contract the face, the mouse moves the
-camera, P saves a screenshot rendered offscreen at the window's size."""
+camera, P saves a screenshot rendered offscreen at the window's size, the scene file reloads on save."""
 
 from __future__ import annotations
 
 import time
 from pathlib import Path
 
+from engine.components import KeyEvents, KeyState, RenderSettings, SceneState, Viewport
+from engine.ecs import App
+from engine.errors import MimikaError
+from engine.expressions import EXPRESSION_PREFIX, apply_face, save_expression
+from engine.plugins import add_plugins
+from engine.reload import ReloadStatus, SceneWatcher
+from engine.runtime import make_app
 from engine.scene import Scene
+from engine.systems import deformers
+from engine.world import camera, contraction, reset
+from game.keymap import BUILTIN_KEYS, reserved
 
 
-def run_editor(scene: Scene, width: int, height: int, screenshot_dir: Path, frames: int = 0) -> int:
+def run_editor(scene: Scene, width: int, height: int, screenshot_dir: Path, frames: int = 0,
+               trust: bool = False, plugins: bool = True, faces_file: Path = Path("expressions.yaml")) -> int:
     from engine.gl.context import use_headless
 
-    use_headless(False)
-    editor = Editor(scene, width, height, screenshot_dir, frames)
+    use_headless(False)  # before anything imports pyglet.gl: a real window (GLX)
+    editor = Editor(scene, width, height, screenshot_dir, frames, trust, plugins, faces_file)
     return editor.run()
 
 
 class Editor:
-    def __init__(self, scene: Scene, width: int, height: int, screenshot_dir: Path, frames: int) -> None:
+    def __init__(self, scene: Scene, width: int, height: int, screenshot_dir: Path, frames: int,
+                 trust: bool = False, plugins: bool = True, faces_file: Path = Path("expressions.yaml")) -> None:
         import pyglet
         from pyglet.window import key, mouse
 
-        from engine.components import KeyState, RenderSettings, Viewport
         from engine.gl.context import create_window
         from engine.gl.systems import add_gl_systems
-        from engine.runtime import make_app
         from game.hud import Hud
 
         self.pyglet, self.key, self.mouse = pyglet, key, mouse
-        self.scene = scene
-        self.window = create_window(width, height, caption=f"mimika — {scene.spec.path.name}")
+        self.window = create_window(width, height, caption=f"mimika — {scene.spec.path.name}", samples=0)
         self.app = make_app(scene)
-        self.renderer = add_gl_systems(self.app)
+        add_gl_systems(self.app)
+        self.app.add_system(SceneWatcher(reserved()))
+        add_plugins(self.app, scene.spec.path, scene.spec.systems, trust=trust, entry_points=plugins)
+        self.plugin_keys = check_plugin_keys(self.app)
         self.keys = self.app.get(KeyState)
+        self.events = self.app.get(KeyEvents)
         self.settings = self.app.get(RenderSettings)
         self.viewport = Viewport(*self.window.get_framebuffer_size())
         self.app.insert(self.viewport)
@@ -44,36 +57,41 @@ class Editor:
         self.last = time.perf_counter()
         self.fps = 0.0
         self.want_screenshot = False
+        self.faces_file = faces_file
+        self.preset_intensity = 1.0
+        self.last_preset: str | None = None
         self.window.push_handlers(self)
 
     # -- frame -----------------------------------------------------------------------------------------------
     def on_draw(self) -> None:
         from pyglet import gl
 
-        from engine.systems import deformers
-
         now = time.perf_counter()
-        dt = min(now - self.last, 0.1)  # a stall (window drag, breakpoint) must not jump the face
+        dt = min(now - self.last, 0.25)  # a stall (window drag, breakpoint) must not jump the face
         self.last = now
         self.fps = 0.9 * self.fps + 0.1 * (1.0 / dt) if dt > 0 else self.fps
         self.viewport.width, self.viewport.height = self.window.get_framebuffer_size()
         gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, 0)
         gl.glViewport(0, 0, self.viewport.width, self.viewport.height)
         self.app.step(dt)
+        self.events.pressed.clear()
         if self.want_screenshot:
             self.want_screenshot = False
             self._screenshot()
         gl.glViewport(0, 0, self.viewport.width, self.viewport.height)
         gl.glDisable(gl.GL_DEPTH_TEST)
-        from engine.world import contraction
-
         items = [(d.spec, contraction(d.spec.name).value) for d in deformers()]
-        self.hud.update(items, self.fps, self.settings.mode, self.settings.show_zones, self.app.messages)
+        status = self.app.try_get(ReloadStatus)
+        self.hud.update(items, self.fps, self.settings, self.app.messages, status.error if status else None,
+                        self.plugin_keys)
         self.hud.draw()
         self.frame += 1
         if self.quit_after and self.frame == self.quit_after:
-            # Closing inside on_draw would change pyglet's window set while it iterates over it.
-            self.pyglet.clock.schedule_once(lambda _dt: self.window.close(), 0)
+            self._close_soon()
+
+    def _close_soon(self) -> None:
+        # Closing inside an event handler would change pyglet's window set while it iterates over it.
+        self.pyglet.clock.schedule_once(lambda _dt: self.window.close(), 0)
 
     def _screenshot(self) -> None:
         from engine.runtime import render_offscreen
@@ -92,31 +110,68 @@ class Editor:
         return name[1:] if name.startswith("_") and name[1:].isdigit() else name
 
     def on_key_press(self, symbol: int, modifiers: int):
-        from engine.world import camera, reset
-
         name = self._name(symbol)
         self.keys.held.add(name)
-        if name == "X":
+        self.events.pressed.append(name)
+        bound = next((d.spec.name for d in deformers() if name in (d.spec.increase, d.spec.decrease)), None)
+        if bound is not None:
+            self.settings.highlight = bound  # the zone being worked on, for L (show its vertices)
+        actions = {
+            "X": reset,
+            "P": lambda: setattr(self, "want_screenshot", True),
+            "C": lambda: setattr(self.settings, "mode", "wireframe"),
+            "V": lambda: setattr(self.settings, "mode", "textured"),
+            "B": lambda: setattr(self.settings, "mode", "clay"),
+            "N": lambda: setattr(self.settings, "show_zones", True),
+            "M": lambda: setattr(self.settings, "show_zones", False),
+            "H": lambda: setattr(self.hud, "visible", not self.hud.visible),
+            "L": lambda: setattr(self.settings, "show_selection", not self.settings.show_selection),
+            "HOME": lambda: camera().reset(),
+        }
+        presets = self._presets()
+        if name in actions:
+            actions[name]()
+        elif name.isdigit() and name != "0" and int(name) <= len(presets):
+            self._apply_preset(presets[int(name) - 1])
+        elif name == "0":
             reset()
-        elif name == "P":
-            self.want_screenshot = True
-        elif name == "C":
-            self.settings.mode = "wireframe"
-        elif name == "V":
-            self.settings.mode = "textured"
-        elif name == "B":
-            self.settings.mode = "clay"
-        elif name == "N":
-            self.settings.show_zones = True
-        elif name == "M":
-            self.settings.show_zones = False
-        elif name == "H":
-            self.hud.visible = not self.hud.visible
-        elif name == "HOME":
-            camera().reset()
+            self.last_preset = None
+        elif name in ("MINUS", "EQUAL"):
+            step = -0.25 if name == "MINUS" else 0.25
+            self.preset_intensity = min(1.5, max(0.25, self.preset_intensity + step))
+            self.app.report(f"preset intensity {self.preset_intensity:.2f}")
+            if self.last_preset:
+                self._apply_preset(self.last_preset)
+        elif name == "F5":
+            self._save_face()
         elif symbol == self.key.ESCAPE:
-            self.pyglet.clock.schedule_once(lambda _dt: self.window.close(), 0)
+            self._close_soon()
         return self.pyglet.event.EVENT_HANDLED
+
+    def _presets(self) -> list[str]:
+        return list(self.app.get(SceneState).scene.spec.facs.expressions)[:9]
+
+    def _apply_preset(self, name: str) -> None:
+        facs = self.app.get(SceneState).scene.spec.facs
+        try:
+            apply_face(facs, {EXPRESSION_PREFIX + name: self.preset_intensity})
+        except MimikaError as exc:
+            self.app.report(f"expression '{name}' not applied: {exc}")
+            return
+        self.last_preset = name
+        self.app.report(f"expression {name} at {self.preset_intensity:.2f}")
+
+    def _save_face(self) -> None:
+        """F5: the current face, as muscle/zone values, into the user's expressions file (atomic, comments kept)."""
+        values = {d.spec.name: round(contraction(d.spec.name).value, 4) for d in deformers()
+                  if abs(contraction(d.spec.name).value) > 1e-6}
+        name = time.strftime("face_%Y%m%d_%H%M%S")
+        try:
+            save_expression(self.faces_file, name, values)
+        except (MimikaError, OSError) as exc:
+            self.app.report(f"face not saved: {exc}")
+            return
+        self.app.report(f"saved expression '{name}' ({len(values)} values) to {self.faces_file}")
 
     def on_key_release(self, symbol: int, modifiers: int):
         self.keys.held.discard(self._name(symbol))
@@ -127,8 +182,6 @@ class Editor:
 
     # -- mouse -----------------------------------------------------------------------------------------------
     def on_mouse_drag(self, x: int, y: int, dx: int, dy: int, buttons: int, modifiers: int) -> None:
-        from engine.world import camera
-
         cam = camera()
         if buttons & self.mouse.LEFT:
             cam.rotate(dx, dy)
@@ -138,8 +191,6 @@ class Editor:
             cam.pan(dx, dy, self.window.height)
 
     def on_mouse_scroll(self, x: int, y: int, scroll_x: float, scroll_y: float) -> None:
-        from engine.world import camera
-
         camera().zoom(scroll_y)
 
     def on_close(self) -> None:
@@ -151,3 +202,20 @@ class Editor:
         elapsed = time.perf_counter() - start
         print(f"frames: {self.frame}, mean fps: {self.frame / elapsed if elapsed > 0 else 0.0:.1f}")
         return 0
+
+
+def check_plugin_keys(app: App) -> dict[str, str]:
+    """Plugin key bindings for the HUD; one that clashes with the editor's or the scene's keys is reported."""
+    taken = dict(BUILTIN_KEYS)
+    for d in deformers():
+        for key in (d.spec.increase, d.spec.decrease):
+            if key:
+                taken[key] = f"'{d.spec.name}'"
+    out: dict[str, str] = {}
+    for system in app.systems:
+        for key, action in getattr(system, "keys", {}).items():
+            if key in taken:
+                app.report(f"plugin '{system.name}' key {key} clashes with {taken[key]}; the editor's binding wins")
+            else:
+                taken[key] = out[key] = f"{action} ({system.name})"
+    return out

@@ -2,8 +2,11 @@
 
 from __future__ import annotations
 
+import textwrap
+
 import pyglet
 
+from engine.components import RenderSettings
 from engine.scene import DeformerSpec
 from game.keymap import BUILTIN_KEYS
 
@@ -13,6 +16,10 @@ def bar(value: float, low: float, high: float, width: int = 10) -> str:
     span = high - low
     filled = round((value - low) / span * width) if span > 0 else 0
     return "[" + "#" * filled + "." * (width - filled) + "]"
+
+
+def wrap(text: str, width: int = 86) -> list[str]:
+    return textwrap.wrap(text, width, subsequent_indent="  ") or [""]
 
 
 class Hud:
@@ -26,18 +33,24 @@ class Hud:
                                        anchor_y="top", color=(235, 235, 235, 255), batch=self.batch)
         self._text = ""
 
-    def update(self, deformers: list[tuple[DeformerSpec, float]], fps: float, mode: str, zones_shown: bool,
-               messages: list[str]) -> None:
-        lines = [f"mimika  {fps:5.1f} fps  mode {mode}  zones {'on' if zones_shown else 'off'}", ""]
+    def update(self, deformers: list[tuple[DeformerSpec, float]], fps: float, settings: RenderSettings,
+               messages: list[str], error: str | None = None, plugin_keys: dict[str, str] | None = None) -> None:
+        lines = [f"mimika  {fps:5.1f} fps  mode {settings.mode}  zones {'on' if settings.show_zones else 'off'}"]
+        if error:
+            lines += ["", "SCENE ERROR (the running scene is kept until the file is fixed):", *wrap(error)]
+        lines.append("")
         for spec, value in deformers:
             keys = f"{spec.increase or '-'}/{spec.decrease or '-'}"
-            lines.append(f"{keys:<5} {spec.name:<18} {value:+.2f} {bar(value, *spec.range)}")
+            mark = "*" if spec.name == settings.highlight else " "
+            lines.append(f"{keys:<5}{mark}{spec.name:<18} {value:+.2f} {bar(value, *spec.range)}")
         lines.append("")
         lines += [f"{key:<5} {action}" for key, action in BUILTIN_KEYS.items()]
+        lines += [f"{key:<5} {action}" for key, action in (plugin_keys or {}).items()]
         lines.append("Esc   quit   mouse: left rotate, right/wheel zoom, middle pan")
-        for message in messages[-3:]:
+        if messages:
             lines.append("")
-            lines.append(f"! {message}"[:160])
+        for message in messages[-4:]:
+            lines += wrap(f"! {message}")
         text = "\n".join(lines)
         if text != self._text:
             self._text = text

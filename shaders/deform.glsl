@@ -25,8 +25,10 @@ void deform(vec3 p0, vec3 n0, ivec2 span, out vec3 p, out vec3 n) {
         if (kind == 2) {
             int slot = int(head.z);
             vec3 pivot = u_pivot[slot];
-            add += head.w * (u_rotation[slot] * (p0 - pivot) + pivot - p0);
-            add_n += head.w * (u_rotation[slot] * n0 - n0);
+            // (R - I)(p0 - pivot): exactly 0 at contraction 0 (R = I), unlike R (p0 - pivot) + pivot - p0
+            mat3 turn = u_rotation[slot] - mat3(1.0);
+            add += head.w * (turn * (p0 - pivot));
+            add_n += head.w * (turn * n0);
         } else {
             vec3 d = texelFetch(u_influence, t + 1).xyz;
             vec3 dn = texelFetch(u_influence, t + 2).xyz;

@@ -40,22 +40,29 @@ def xdo(display: str, *args: str) -> str:
     return subprocess.run(["xdotool", *args], env=env, capture_output=True, text=True, timeout=30).stdout
 
 
-def wait_for(predicate, timeout: float, what: str):
+def wait_for(predicate, timeout: float, what: str, proc: subprocess.Popen | None = None):
     end = time.time() + timeout
     while time.time() < end:
+        if proc is not None and proc.poll() is not None:
+            pytest.fail(f"the editor exited with {proc.returncode} while waiting for {what}: {proc.communicate()[1]}")
         value = predicate()
         if value:
             return value
         time.sleep(0.1)
+    if proc is not None:
+        proc.kill()
+        pytest.fail(f"timed out waiting for {what}; editor output: {proc.communicate()}")
     pytest.fail(f"timed out waiting for {what}")
 
 
 def test_editor_keys_mouse_screenshots_and_quit(display, tmp_path):
     shots = tmp_path / "shots"
+    faces = tmp_path / "faces.yaml"
     env = {**os.environ, "DISPLAY": display, "PYTHONPATH": str(ROOT)}
     env.pop("PYGLET_HEADLESS", None)
     proc = subprocess.Popen([sys.executable, "-m", "game", "edit", str(SCENES / "makehuman.yaml"), "--size",
-                             "640x480", "--screenshots", str(shots)], env=env, stdout=subprocess.PIPE,
+                             "640x480", "--screenshots", str(shots), "--faces", str(faces), "--no-plugins"],
+                            env=env, stdout=subprocess.PIPE,
                             stderr=subprocess.PIPE, text=True)
     try:
         def find_window():
@@ -71,14 +78,14 @@ def test_editor_keys_mouse_screenshots_and_quit(display, tmp_path):
         def shot(count: int) -> np.ndarray:
             xdo(display, "key", "p")
             files = wait_for(lambda: sorted(shots.glob("*.jpg")) if len(list(shots.glob("*.jpg"))) >= count
-                             else None, 20, f"screenshot {count}")
+                             else None, 60, f"screenshot {count}", proc)
             time.sleep(0.3)
             return np.asarray(Image.open(files[-1])).astype(np.int16)
 
         neutral = shot(1)
         assert neutral.shape == (480, 640, 3)
         xdo(display, "keydown", "q")
-        time.sleep(0.8)
+        time.sleep(1.5)
         xdo(display, "keyup", "q")
         raised = shot(2)
         changed = np.abs(raised - neutral).max(axis=2) > 25
@@ -98,6 +105,12 @@ def test_editor_keys_mouse_screenshots_and_quit(display, tmp_path):
         time.sleep(0.3)
         assert np.abs(shot(4) - neutral).max(axis=2).mean() > 5, "left drag must rotate the view"
 
+        xdo(display, "key", "Home")
+        xdo(display, "key", "1")  # the first expression preset
+        time.sleep(0.5)
+        assert np.abs(shot(5) - neutral).max(axis=2).mean() > 0.5, "a preset must change the face"
+        xdo(display, "key", "F5")
+        wait_for(lambda: faces.exists(), 20, "the saved face", proc)
         xdo(display, "key", "c")
         time.sleep(0.3)
         xdo(display, "key", "Escape")
@@ -109,4 +122,49 @@ def test_editor_keys_mouse_screenshots_and_quit(display, tmp_path):
     assert proc.returncode == 0, err
     assert "Traceback" not in err
     assert "mean fps" in out
-    assert len(list(shots.glob("*.jpg"))) == 4
+    assert len(list(shots.glob("*.jpg"))) == 5
+    assert "face_" in faces.read_text() and "expressions:" in faces.read_text()
+
+
+def test_editing_the_yaml_of_a_running_editor_adds_a_zone(display, tmp_path):
+    """Save a new zone into the scene of a running editor: within a second it is selected and drawn."""
+    shutil.copytree(SCENES, tmp_path / "tests" / "scenes")
+    (tmp_path / "data").symlink_to(ROOT / "data")  # the scene names ../../data/facs.yaml
+    scene = tmp_path / "tests" / "scenes" / "makehuman.yaml"
+    original = scene.read_text().replace("../../../shared", str(ROOT.parent / "shared"))
+    scene.write_text(original)
+    shots = tmp_path / "shots"
+    env = {**os.environ, "DISPLAY": display, "PYTHONPATH": str(ROOT)}
+    proc = subprocess.Popen([sys.executable, "-m", "game", "edit", str(scene), "--size", "480x480",
+                             "--screenshots", str(shots), "--no-plugins"], env=env, stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
+    try:
+        window = wait_for(lambda: xdo(display, "search", "--onlyvisible", "--name", "mimika").split(), 60,
+                          "the editor window", proc)[0]
+        xdo(display, "windowfocus", window)
+        xdo(display, "key", "n")  # show zones
+        time.sleep(0.5)
+        xdo(display, "key", "p")
+        first = wait_for(lambda: sorted(shots.glob("*.jpg")), 60, "the first screenshot", proc)[0]
+        time.sleep(0.3)
+        zone = ("  - name: chin\n    shape: rectangle\n"
+                "    corners: [[-0.25, 6.35, 1.1], [0.25, 6.35, 1.1], [0.25, 6.55, 1.7], [-0.25, 6.55, 1.7]]\n")
+        edited = original.replace("\nzones:\n", "\nzones:\n" + zone, 1)
+        scene.write_text(edited)
+        time.sleep(1.0)
+        xdo(display, "key", "p")
+        files = wait_for(lambda: sorted(shots.glob("*.jpg")) if len(list(shots.glob("*.jpg"))) > 1 else None, 60,
+                         "the second screenshot", proc)
+        time.sleep(0.3)
+        before = np.asarray(Image.open(first)).astype(np.int16)
+        after = np.asarray(Image.open(files[-1])).astype(np.int16)
+        changed = np.nonzero(np.abs(after - before).max(axis=2) > 40)
+        assert len(changed[0]) > 100, "the new zone's overlay must appear"
+        assert changed[0].min() > 140, "only the chin area (below the eyes) may change"
+        xdo(display, "key", "Escape")
+        out, err = proc.communicate(timeout=30)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.communicate()
+    assert "scene reloaded: chin" in err

@@ -41,7 +41,7 @@ def _random_in_range(scene, rng) -> np.ndarray:
     return np.array([rng.uniform(*d.range) for d in scene.spec.deformers])
 
 
-@pytest.mark.parametrize("scene_name", ["grid", "makehuman.yaml", "lee_perry_smith.yaml"])
+@pytest.mark.parametrize("scene_name", ["grid", "makehuman.yaml", "lee_perry_smith.yaml", "ict.yaml"])
 def test_gpu_equals_cpu(gl_window, tmp_path, scene_name):
     path = grid_scene(tmp_path) if scene_name == "grid" else SCENES / scene_name
     scene = load_scene(path)

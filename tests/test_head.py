@@ -15,14 +15,53 @@ from game.head.shape import RAY_CENTRE
 from game.head.skin import Detail
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "head"
-REQUIRED_LANDMARKS = (
-    "brow_R_outer brow_R_mid brow_R_inner brow_L_inner brow_L_mid brow_L_outer glabella forehead_center "
-    "eye_R_center eye_L_center eye_radius lid_R_upper lid_R_lower lid_L_upper lid_L_lower eye_R_inner_corner "
-    "eye_R_outer_corner eye_L_inner_corner eye_L_outer_corner nose_tip nose_bridge nostril_R nostril_L subnasale "
-    "lip_corner_R lip_corner_L upper_lip_center lower_lip_center mouth_center chin jaw_pivot_R jaw_pivot_L "
-    "jaw_angle_R jaw_angle_L cheekbone_R cheekbone_L cheek_R cheek_L zygomatic_origin_R zygomatic_origin_L "
-    "temple_R temple_L ear_R ear_L neck_base"
-).split()
+REQUIRED_LANDMARKS = [
+    "brow_R_outer",
+    "brow_R_mid",
+    "brow_R_inner",
+    "brow_L_inner",
+    "brow_L_mid",
+    "brow_L_outer",
+    "glabella",
+    "forehead_center",
+    "eye_R_center",
+    "eye_L_center",
+    "eye_radius",
+    "lid_R_upper",
+    "lid_R_lower",
+    "lid_L_upper",
+    "lid_L_lower",
+    "eye_R_inner_corner",
+    "eye_R_outer_corner",
+    "eye_L_inner_corner",
+    "eye_L_outer_corner",
+    "nose_tip",
+    "nose_bridge",
+    "nostril_R",
+    "nostril_L",
+    "subnasale",
+    "lip_corner_R",
+    "lip_corner_L",
+    "upper_lip_center",
+    "lower_lip_center",
+    "mouth_center",
+    "chin",
+    "jaw_pivot_R",
+    "jaw_pivot_L",
+    "jaw_angle_R",
+    "jaw_angle_L",
+    "cheekbone_R",
+    "cheekbone_L",
+    "cheek_R",
+    "cheek_L",
+    "zygomatic_origin_R",
+    "zygomatic_origin_L",
+    "temple_R",
+    "temple_L",
+    "ear_R",
+    "ear_L",
+    "neck_base",
+]
 
 
 @pytest.fixture(scope="module")
@@ -60,8 +99,12 @@ def solid_angle_sum(p: np.ndarray, faces: np.ndarray) -> float:
     a, b, c = (p[faces[:, k]] - RAY_CENTRE for k in range(3))
     la, lb, lc = (np.linalg.norm(v, axis=1) for v in (a, b, c))
     det = np.einsum("ij,ij->i", a, np.cross(b, c))
-    den = (la * lb * lc + np.einsum("ij,ij->i", a, b) * lc + np.einsum("ij,ij->i", a, c) * lb
-           + np.einsum("ij,ij->i", b, c) * la)
+    den = (
+        la * lb * lc
+        + np.einsum("ij,ij->i", a, b) * lc
+        + np.einsum("ij,ij->i", a, c) * lb
+        + np.einsum("ij,ij->i", b, c) * la
+    )
     return float(np.sum(2.0 * np.arctan2(det, den)))
 
 
@@ -157,7 +200,7 @@ def test_proportions(asset: head.HeadAsset) -> None:
 
 def test_eyes_sit_in_their_openings(asset: head.HeadAsset) -> None:
     skin = asset.skin
-    for name, centre in zip(("eye_L", "eye_R"), eye_centres(asset.field)):
+    for name, centre in zip(("eye_L", "eye_R"), eye_centres(asset.field), strict=True):
         loop = skin.positions[skin.openings[name].rings[0]]
         pole = centre + [0.0, 0.0, asset.field.a.eye_radius]
         # the opening, seen from straight ahead, surrounds the pupil
@@ -214,7 +257,7 @@ def test_cli_check(tmp_path: Path, asset: head.HeadAsset, monkeypatch: pytest.Mo
 def test_parameter_sweep_keeps_mesh_valid(spec) -> None:
     for value in (spec.low, spec.high):
         params = HeadParams().replace(**{spec.name: value})
-        skin, fld, objects = head.generate_geometry(params, Detail(0.3))
+        skin, fld, objects = head.generate_geometry(params, Detail(0.25))
         check_skin(objects[0], eye_centres(fld), fld.a.eye_radius)
         assert (fld(objects[3].positions) < 0.05).all(), "mouth interior pokes through the skin"
 

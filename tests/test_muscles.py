@@ -244,12 +244,12 @@ def test_gpu_matches_numpy_for_every_muscle_type(ball_scene, gl_window):
     from engine.evaluate import rotation_uniforms
     from engine.gl.capture import capture
     from engine.gl.systems import add_gl_systems
-    from engine.runtime import make_app
+    from engine.runtime import make_app, render_offscreen
 
     scene = load_scene(ball_scene)
     app = make_app(scene)
     renderer = add_gl_systems(app)
-    app.step(1 / 60)  # selection packs the influence, deformation uploads it
+    render_offscreen(app, 32, 32)  # one frame: selection packs the influence, deformation uploads it
     influence = app.get(DeformState).influence
     mesh = scene.mesh
     rng = np.random.default_rng(7)

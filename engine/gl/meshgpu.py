@@ -22,11 +22,18 @@ def _gen(fn) -> int:
     return handle.value
 
 
-def _buffer(target: int, data: np.ndarray, usage: int = gl.GL_STATIC_DRAW) -> int:
+def _buffer(data: np.ndarray, usage: int = gl.GL_STATIC_DRAW) -> int:
+    """A buffer object filled with ``data``. Uploads go through COPY_WRITE: binding ELEMENT_ARRAY here would
+    rewire whatever vertex array (ours or pyglet's HUD) happens to be bound."""
     buf = _gen(gl.glGenBuffers)
-    gl.glBindBuffer(target, buf)
-    gl.glBufferData(target, max(data.nbytes, 4), data.ctypes.data if data.nbytes else None, usage)
+    upload(buf, data, usage)
     return buf
+
+
+def upload(buf: int, data: np.ndarray, usage: int = gl.GL_STATIC_DRAW) -> None:
+    gl.glBindBuffer(gl.GL_COPY_WRITE_BUFFER, buf)
+    gl.glBufferData(gl.GL_COPY_WRITE_BUFFER, max(data.nbytes, 4), data.ctypes.data if data.nbytes else None, usage)
+    gl.glBindBuffer(gl.GL_COPY_WRITE_BUFFER, 0)
 
 
 def load_texture(path: Path, warnings: list[str], srgb_flip: bool = True) -> int | None:
@@ -63,10 +70,9 @@ class GpuMesh:
             "a_uv": (mesh.vertex_uv.astype(np.float32), 2),
             "a_tangent": (mesh.vertex_tangent.astype(np.float32), 4),
         }
-        self._buffers = {name: _buffer(gl.GL_ARRAY_BUFFER, data) for name, (data, _) in self._arrays.items()}
-        self._span_buffer = _buffer(gl.GL_ARRAY_BUFFER, np.zeros((self.vertex_count, 2), np.int32),
-                                    gl.GL_DYNAMIC_DRAW)
-        self._index_buffer = _buffer(gl.GL_ELEMENT_ARRAY_BUFFER, mesh.indices)
+        self._buffers = {name: _buffer(data) for name, (data, _) in self._arrays.items()}
+        self._span_buffer = _buffer(np.zeros((self.vertex_count, 2), np.int32), gl.GL_DYNAMIC_DRAW)
+        self.index_buffer = _buffer(mesh.indices)
         self._vaos: dict[int, int] = {}
         self.influence_tbo = _gen(gl.glGenBuffers)
         self.influence_texture = _gen(gl.glGenTextures)
@@ -98,7 +104,7 @@ class GpuMesh:
             gl.glBindBuffer(gl.GL_ARRAY_BUFFER, self._span_buffer)
             gl.glEnableVertexAttribArray(loc)
             gl.glVertexAttribIPointer(loc, 2, gl.GL_INT, 0, None)
-        gl.glBindBuffer(gl.GL_ELEMENT_ARRAY_BUFFER, self._index_buffer)
+        gl.glBindBuffer(gl.GL_ELEMENT_ARRAY_BUFFER, self.index_buffer)
         gl.glBindVertexArray(0)
         self._vaos[program_id] = vao
         return vao
@@ -113,8 +119,9 @@ class GpuMesh:
             texels = influence.texels()
             if len(texels) == 0:
                 texels = np.zeros((3, 4), np.float32)
-        gl.glBindBuffer(gl.GL_ARRAY_BUFFER, self._span_buffer)
-        gl.glBufferSubData(gl.GL_ARRAY_BUFFER, 0, spans.nbytes, spans.ctypes.data)
+        gl.glBindBuffer(gl.GL_COPY_WRITE_BUFFER, self._span_buffer)
+        gl.glBufferSubData(gl.GL_COPY_WRITE_BUFFER, 0, spans.nbytes, spans.ctypes.data)
+        gl.glBindBuffer(gl.GL_COPY_WRITE_BUFFER, 0)
         gl.glBindBuffer(gl.GL_TEXTURE_BUFFER, self.influence_tbo)
         gl.glBufferData(gl.GL_TEXTURE_BUFFER, texels.nbytes, texels.ctypes.data, gl.GL_STATIC_DRAW)
         gl.glBindTexture(gl.GL_TEXTURE_BUFFER, self.influence_texture)
@@ -129,7 +136,7 @@ class GpuMesh:
         gl.glDrawElements(mode, count, gl.GL_UNSIGNED_INT, ctypes.c_void_p(first * 4))
 
     def delete(self) -> None:
-        bufs = [*self._buffers.values(), self._span_buffer, self._index_buffer, self.influence_tbo]
+        bufs = [*self._buffers.values(), self._span_buffer, self.index_buffer, self.influence_tbo]
         gl.glDeleteBuffers(len(bufs), (gl.GLuint * len(bufs))(*bufs))
         texs = [self.influence_texture] + [t for pair in self.textures.values() for t in pair if t]
         gl.glDeleteTextures(len(texs), (gl.GLuint * len(texs))(*texs))

@@ -7,7 +7,7 @@ import ctypes
 import numpy as np
 from pyglet import gl
 
-from engine.gl.meshgpu import GpuMesh, _buffer, _gen
+from engine.gl.meshgpu import GpuMesh, _buffer, _gen, upload
 from engine.gl.program import Uniforms, load_program
 from engine.mesh import MeshData
 
@@ -30,8 +30,16 @@ class Renderer:
         self.face_u.int("u_normal_map", NORMAL_UNIT)
         self.face.stop()
         self._overlay_vao = _gen(gl.glGenVertexArrays)
-        self._overlay_vbo = _buffer(gl.GL_ARRAY_BUFFER, np.zeros((1, 3), np.float32), gl.GL_DYNAMIC_DRAW)
+        self._overlay_vbo = _buffer(np.zeros((1, 3), np.float32), gl.GL_DYNAMIC_DRAW)
         self._overlays: list[tuple[int, int]] = []  # (first vertex, count) per zone polygon
+        self._highlight_ebo = _buffer(np.zeros(1, np.uint32), gl.GL_DYNAMIC_DRAW)
+        self._highlight_count = 0
+
+    def set_highlight(self, positions: np.ndarray) -> None:
+        """Mark the render vertices of these welded positions, drawn as points when selection is shown."""
+        vertices = np.nonzero(np.isin(self.mesh.vertex_pos, positions))[0].astype(np.uint32)
+        upload(self._highlight_ebo, vertices, gl.GL_DYNAMIC_DRAW)
+        self._highlight_count = len(vertices)
 
     def set_deformation(self, contractions: np.ndarray, rotations: np.ndarray, pivots: np.ndarray) -> None:
         """The per-frame upload: O(deformers) numbers, never vertex arrays."""
@@ -44,9 +52,9 @@ class Renderer:
     def set_overlays(self, polygons: list[np.ndarray]) -> None:
         """Zone shapes as convex polygons in mesh space (drawn as fans plus outlines)."""
         data = np.concatenate(polygons).astype(np.float32) if polygons else np.zeros((1, 3), np.float32)
+        upload(self._overlay_vbo, data, gl.GL_DYNAMIC_DRAW)
         gl.glBindVertexArray(self._overlay_vao)
         gl.glBindBuffer(gl.GL_ARRAY_BUFFER, self._overlay_vbo)
-        gl.glBufferData(gl.GL_ARRAY_BUFFER, data.nbytes, data.ctypes.data, gl.GL_DYNAMIC_DRAW)
         loc = gl.glGetAttribLocation(self.overlay.id, b"a_position")
         gl.glEnableVertexAttribArray(loc)
         gl.glVertexAttribPointer(loc, 3, gl.GL_FLOAT, gl.GL_FALSE, 0, None)
@@ -58,7 +66,7 @@ class Renderer:
             first += len(poly)
 
     def draw(self, view: np.ndarray, projection: np.ndarray, mode: str, show_zones: bool,
-             background: tuple[float, float, float]) -> None:
+             background: tuple[float, float, float], show_selection: bool = False) -> None:
         gl.glClearColor(*background, 1.0)
         gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
         gl.glEnable(gl.GL_DEPTH_TEST)
@@ -88,10 +96,21 @@ class Renderer:
             gl.glDepthMask(gl.GL_FALSE)
             self._draw_groups(transparent=True)
             gl.glDepthMask(gl.GL_TRUE)
+        if show_selection and self._highlight_count:
+            self._draw_highlight()
         gl.glBindVertexArray(0)
         self.face.stop()
         if show_zones and self._overlays:
             self._draw_overlays(view, projection)
+
+    def _draw_highlight(self) -> None:
+        """The selected vertices as points, deformed by the same shader as the skin."""
+        self.face_u.int("u_mode", 1)
+        self.face_u.vec("u_wire_colour", (1.0, 0.85, 0.1, 1.0))
+        gl.glPointSize(4.0)
+        gl.glBindBuffer(gl.GL_ELEMENT_ARRAY_BUFFER, self._highlight_ebo)
+        gl.glDrawElements(gl.GL_POINTS, self._highlight_count, gl.GL_UNSIGNED_INT, None)
+        gl.glBindBuffer(gl.GL_ELEMENT_ARRAY_BUFFER, self.gpu.index_buffer)
 
     def _draw_groups(self, transparent: bool) -> None:
         for group in self.mesh.groups:
@@ -131,5 +150,6 @@ class Renderer:
 
     def delete(self) -> None:
         self.gpu.delete()
-        gl.glDeleteBuffers(1, ctypes.byref(gl.GLuint(self._overlay_vbo)))
+        for buf in (self._overlay_vbo, self._highlight_ebo):
+            gl.glDeleteBuffers(1, ctypes.byref(gl.GLuint(buf)))
         gl.glDeleteVertexArrays(1, ctypes.byref(gl.GLuint(self._overlay_vao)))

@@ -1,9 +1,9 @@
 """mimika's embedded default head: a parametric face generated from ~25 structure parameters.
 
-    generate(params) -> HeadAsset      build meshes, textures and landmarks in memory
-    write(asset, out_dir) -> paths     write head.obj/.mtl, textures, landmarks.yaml, params.yaml
-    load_params(path) -> HeadParams    read a YAML parameter file (ValueError names key and range)
-    main(argv) -> int                  `mimika head [--params FILE] [--out DIR] [--check]`
+generate(params) -> HeadAsset      build meshes, textures and landmarks in memory
+write(asset, out_dir) -> paths     write head.obj/.mtl, textures, landmarks.yaml, params.yaml
+load_params(path) -> HeadParams    read a YAML parameter file (ValueError names key and range)
+main(argv) -> int                  `mimika head [--params FILE] [--out DIR] [--check]`
 """
 
 from __future__ import annotations
@@ -26,8 +26,18 @@ from game.head.skin import Detail, Skin, build_skin, vertex_normals
 from game.head.texture import eye_texture, mouth_texture, skin_textures
 from game.head.uv import dir_to_uv, seam_corners
 
-__all__ = ["HeadAsset", "HeadParams", "SPECS", "Detail", "generate", "generate_geometry", "write", "load_params",
-           "main", "DEFAULT_OUT"]
+__all__ = [
+    "HeadAsset",
+    "HeadParams",
+    "SPECS",
+    "Detail",
+    "generate",
+    "generate_geometry",
+    "write",
+    "load_params",
+    "main",
+    "DEFAULT_OUT",
+]
 
 DEFAULT_OUT = Path(__file__).resolve().parents[2] / "data" / "head"
 
@@ -56,20 +66,26 @@ def _skin_object(skin: Skin) -> ObjObject:
     extra_index[extra_vertices] = len(uv) + np.arange(len(extra_vertices))
     corner_uv[shifted] = extra_index[faces[shifted]]
     all_uv = np.vstack([uv, uv[extra_vertices] + [1.0, 0.0]])
-    return ObjObject("skin", "skin", skin.positions, vertex_normals(skin.positions, faces), all_uv, faces, corner_uv)
+    return ObjObject(
+        "skin", "skin", skin.positions, vertex_normals(skin.positions, faces), all_uv, faces, corner_uv
+    )
 
 
 def _part_object(part: Part, material: str) -> ObjObject:
     return ObjObject(part.name, material, part.positions, part.normals, part.uvs, part.faces, part.face_uvs)
 
 
-def generate_geometry(params: HeadParams, detail: Detail = Detail()) -> tuple[Skin, HeadField, list[ObjObject]]:
+def generate_geometry(
+    params: HeadParams, detail: Detail | None = None
+) -> tuple[Skin, HeadField, list[ObjObject]]:
     """Meshes only (no textures, no landmarks): what the parameter sweep test checks."""
-    skin, fld = build_skin(params, detail)
+    skin, fld = build_skin(params, detail or Detail())
     an = fld.a
     ex, ey, ez = an.eye
-    eyes = [eyeball(np.array([sx * ex, ey, ez]), an.eye_radius, name)
-            for name, sx in (("eye_L", 1.0), ("eye_R", -1.0))]
+    eyes = [
+        eyeball(np.array([sx * ex, ey, ez]), an.eye_radius, name)
+        for name, sx in (("eye_L", 1.0), ("eye_R", -1.0))
+    ]
     objects = [_skin_object(skin)] + [_part_object(e, "eye") for e in eyes]
     objects.append(_part_object(mouth_interior(an, skin), "mouth"))
     return skin, fld, objects
@@ -79,7 +95,7 @@ def generate(params: HeadParams | None = None) -> HeadAsset:
     params = params or HeadParams()
     skin, fld, objects = generate_geometry(params)
     skin_obj = objects[0]
-    diffuse, normal = skin_textures(fld, skin_obj.uvs[: len(skin.positions)], skin.positions)
+    diffuse, normal = skin_textures(fld, skin_obj.uvs[skin_obj.face_uvs], skin_obj.positions[skin_obj.faces])
     textures = {
         "skin_diffuse.png": diffuse,
         "skin_normal.png": normal,
@@ -91,13 +107,15 @@ def generate(params: HeadParams | None = None) -> HeadAsset:
 
 def _png_bytes(img: Image.Image) -> bytes:
     buf = io.BytesIO()
-    img.save(buf, format="PNG", optimize=False, compress_level=9)
+    img.save(buf, format="PNG", optimize=False, compress_level=6)
     return buf.getvalue()
 
 
 def file_contents(asset: HeadAsset) -> dict[str, bytes]:
-    header = ("# mimika generated default head (`mimika head`): skin, eyes, mouth interior.\n"
-              "# Units cm, +Y up, +Z front, +X the head's left. Parameters: params.yaml.\n")
+    header = (
+        "# mimika generated default head (`mimika head`): skin, eyes, mouth interior.\n"
+        "# Units cm, +Y up, +Z front, +X the head's left. Parameters: params.yaml.\n"
+    )
     files = {
         "head.obj": obj_text(asset.objects, "head.mtl", header).encode(),
         "head.mtl": MTL_TEXT.encode(),
@@ -123,10 +141,16 @@ def write(asset: HeadAsset, out_dir: Path) -> list[Path]:
 
 
 def main(argv: list[str]) -> int:
-    ap = argparse.ArgumentParser(prog="mimika head", description="Generate mimika's default head into a folder.")
-    ap.add_argument("--params", type=Path, help="YAML structure parameters (default: OUT/params.yaml if present)")
+    ap = argparse.ArgumentParser(
+        prog="mimika head", description="Generate mimika's default head into a folder."
+    )
+    ap.add_argument(
+        "--params", type=Path, help="YAML structure parameters (default: OUT/params.yaml if present)"
+    )
     ap.add_argument("--out", type=Path, default=DEFAULT_OUT, help=f"output folder (default {DEFAULT_OUT})")
-    ap.add_argument("--check", action="store_true", help="exit 1 if the files in OUT differ from a fresh generation")
+    ap.add_argument(
+        "--check", action="store_true", help="exit 1 if the files in OUT differ from a fresh generation"
+    )
     args = ap.parse_args(argv)
     try:
         src = args.params or (args.out / "params.yaml")
@@ -136,10 +160,16 @@ def main(argv: list[str]) -> int:
         return 2
     asset = generate(params)
     if args.check:
-        stale = [name for name, data in file_contents(asset).items()
-                 if not (args.out / name).exists() or (args.out / name).read_bytes() != data]
+        stale = [
+            name
+            for name, data in file_contents(asset).items()
+            if not (args.out / name).exists() or (args.out / name).read_bytes() != data
+        ]
         if stale:
-            print(f"mimika head: out of date in {args.out}: {', '.join(stale)} (run `mimika head`)", file=sys.stderr)
+            print(
+                f"mimika head: out of date in {args.out}: {', '.join(stale)} (run `mimika head`)",
+                file=sys.stderr,
+            )
             return 1
         print(f"mimika head: {args.out} is up to date")
         return 0

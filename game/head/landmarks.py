@@ -64,7 +64,7 @@ DESCRIPTIONS: dict[str, str] = {
 def _surface(fld: HeadField, targets: Array) -> Array:
     d = targets - RAY_CENTRE
     d /= np.linalg.norm(d, axis=1, keepdims=True)
-    r = trace_inward(fld, RAY_CENTRE, d)
+    r = trace_inward(fld, RAY_CENTRE, d, box=fld.bounds())
     return RAY_CENTRE + r[:, None] * d
 
 
@@ -123,7 +123,7 @@ def compute_landmarks(fld: HeadField, skin: Skin) -> dict[str, list[float] | flo
             names.append(name.replace("{S}", side))
             targets.append((sx * x, y, z))
     pts = _surface(fld, np.array(targets, dtype=float))
-    found = dict(zip(names, pts))
+    found = dict(zip(names, pts, strict=True))
 
     out: dict[str, Array | float] = {}
     # eye landmarks from the lid rings: ring 2 is the front edge of the lid margin
@@ -157,7 +157,7 @@ def compute_landmarks(fld: HeadField, skin: Skin) -> dict[str, list[float] | flo
         if key == "eye_radius":
             ordered["eye_radius"] = round(float(an.eye_radius), 4)
             continue
-        for name in ([key.replace("{S}", "R"), key.replace("{S}", "L")] if "{S}" in key else [key]):
+        for name in [key.replace("{S}", "R"), key.replace("{S}", "L")] if "{S}" in key else [key]:
             ordered[name] = [round(float(c), 4) for c in out[name]]
     return ordered
 
@@ -166,10 +166,12 @@ INNER_POINTS = ("eye_R_center", "eye_L_center", "jaw_pivot_R", "jaw_pivot_L", "m
 
 
 def landmarks_yaml(marks: dict[str, list[float] | float]) -> str:
-    lines = ["# Landmarks of mimika's generated default head (rest pose), written by `mimika head`.",
-             "# Coordinates in cm: +Y up, +Z front (the face looks toward +Z), +X the head's LEFT.",
-             "# R = the person's right (-X), L = the person's left (+X). Points lie on the skin unless noted.",
-             "#"]
+    lines = [
+        "# Landmarks of mimika's generated default head (rest pose), written by `mimika head`.",
+        "# Coordinates in cm: +Y up, +Z front (the face looks toward +Z), +X the head's LEFT.",
+        "# R = the person's right (-X), L = the person's left (+X). Points lie on the skin unless noted.",
+        "#",
+    ]
     for key, text in DESCRIPTIONS.items():
         lines.append(f"#   {key:<24} {text}")
     lines.append("")

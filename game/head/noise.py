@@ -14,7 +14,7 @@ def value_noise(shape: tuple[int, int], cells: int, rng: np.random.Generator) ->
     zoom = (shape[0] / cells, shape[1] / cells)
     out = ndimage.zoom(np.pad(lattice, 2, mode="wrap"), zoom, order=3, mode="grid-wrap", grid_mode=True)
     off0, off1 = int(round(2 * zoom[0])), int(round(2 * zoom[1]))
-    out = out[off0:off0 + shape[0], off1:off1 + shape[1]]
+    out = out[off0 : off0 + shape[0], off1 : off1 + shape[1]]
     return out / (np.std(out) + 1e-9)
 
 

@@ -40,7 +40,7 @@ def obj_text(objects: list[ObjObject], mtllib: str, header: str) -> str:
         f = ob.faces + 1 + v_off
         t = ob.face_uvs + 1 + vt_off
         corners = np.stack([f, t, f], axis=-1).reshape(len(f), 9)
-        parts.append("".join("f %d/%d/%d %d/%d/%d %d/%d/%d\n" % tuple(c) for c in corners))
+        parts.append("".join("f %d/%d/%d %d/%d/%d %d/%d/%d\n" % tuple(c) for c in corners))  # noqa: UP031
         v_off += len(ob.positions)
         vt_off += len(ob.uvs)
     return "".join(parts)

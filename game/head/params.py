@@ -47,8 +47,8 @@ SPECS: tuple[ParamSpec, ...] = (
     ParamSpec("jaw_width", 10.4, 9.4, 11.6, "distance between the jaw angles (cm)"),
     ParamSpec("chin_projection", 0.0, -0.5, 0.5, "chin forward (+) or receding (-) (cm)"),
     ParamSpec("chin_width", 1.0, 0.8, 1.25, "width of the chin (factor)"),
-    ParamSpec("neck_width", 11.0, 10.0, 12.5, "neck width (cm)"),
-    ParamSpec("neck_length", 8.0, 6.0, 10.0, "visible neck below the jaw (cm)"),
+    ParamSpec("neck_width", 11.5, 10.0, 12.5, "neck width (cm)"),
+    ParamSpec("neck_length", 7.0, 5.5, 9.0, "visible neck below the jaw (cm)"),
     ParamSpec("ear_size", 1.0, 0.85, 1.15, "ear size (factor)"),
 )
 
@@ -79,8 +79,8 @@ class HeadParams:
     jaw_width: float = 10.4
     chin_projection: float = 0.0
     chin_width: float = 1.0
-    neck_width: float = 11.0
-    neck_length: float = 8.0
+    neck_width: float = 11.5
+    neck_length: float = 7.0
     ear_size: float = 1.0
 
     def __post_init__(self) -> None:
@@ -96,7 +96,9 @@ def check_value(name: str, value: object) -> float:
     if spec is None:
         raise ValueError(f"unknown head parameter '{name}' (known: {', '.join(SPEC_BY_NAME)})")
     if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise ValueError(f"head parameter '{name}' must be a number in [{spec.low}, {spec.high}], got {value!r}")
+        raise ValueError(
+            f"head parameter '{name}' must be a number in [{spec.low}, {spec.high}], got {value!r}"
+        )
     if not spec.low <= float(value) <= spec.high:
         raise ValueError(f"head parameter '{name}' = {value} is out of range [{spec.low}, {spec.high}]")
     return float(value)
@@ -127,10 +129,12 @@ def params_yaml(params: HeadParams) -> str:
     lines = [
         "# Structure parameters of mimika's generated default head (`mimika head` regenerates data/head/).",
         "# Units: centimetres unless a parameter says 'factor' (a multiplier of the average adult anatomy).",
-        "# Each line: name: value   # meaning [low .. high] (default). Out-of-range or unknown keys are errors.",
+        "# Each line: name: value  # meaning [low .. high] (default). Unknown/out-of-range keys are errors.",
         "",
     ]
     for spec in SPECS:
         value = f"{getattr(params, spec.name):g}"
-        lines.append(f"{spec.name}: {value:<8}# {spec.doc} [{spec.low:g} .. {spec.high:g}] (default {spec.default:g})")
+        lines.append(
+            f"{spec.name}: {value:<8}# {spec.doc} [{spec.low:g} .. {spec.high:g}] (default {spec.default:g})"
+        )
     return "\n".join(lines) + "\n"

@@ -25,7 +25,9 @@ class Part:
 
 
 def _normals(positions: Array, faces: Array) -> Array:
-    fn = np.cross(positions[faces[:, 1]] - positions[faces[:, 0]], positions[faces[:, 2]] - positions[faces[:, 0]])
+    fn = np.cross(
+        positions[faces[:, 1]] - positions[faces[:, 0]], positions[faces[:, 2]] - positions[faces[:, 0]]
+    )
     vn = np.zeros_like(positions)
     for k in range(3):
         np.add.at(vn, faces[:, k], fn)
@@ -49,7 +51,9 @@ def eyeball(centre: Array, radius: float, name: str, n_lat: int = 24, n_lon: int
     lat = np.linspace(0.0, np.pi, n_lat + 1)[1:-1]
     lon = np.linspace(0.0, 2.0 * np.pi, n_lon, endpoint=False)
     la, lo = np.meshgrid(lat, lon, indexing="ij")
-    dirs = np.column_stack([(np.sin(la) * np.cos(lo)).ravel(), (np.sin(la) * np.sin(lo)).ravel(), np.cos(la).ravel()])
+    dirs = np.column_stack(
+        [(np.sin(la) * np.cos(lo)).ravel(), (np.sin(la) * np.sin(lo)).ravel(), np.cos(la).ravel()]
+    )
     dirs = np.vstack([[0.0, 0.0, 1.0], dirs, [0.0, 0.0, -1.0]])
     pos = centre + radius * dirs
     rows = 1 + np.arange(len(lat) * n_lon).reshape(len(lat), n_lon)
@@ -88,8 +92,16 @@ def mouth_interior(an: Anatomy, skin: Skin) -> Part:
     betas = np.radians([38.0, 60.0, 85.0, 110.0, 135.0, 158.0])
     rows = [rim]
     for b in betas:
-        rows.append(centre + np.column_stack([radii[0] * np.sin(b) * np.cos(t), radii[1] * np.sin(b) * np.sin(t),
-                                              np.full(n, radii[2] * np.cos(b))]))
+        rows.append(
+            centre
+            + np.column_stack(
+                [
+                    radii[0] * np.sin(b) * np.cos(t),
+                    radii[1] * np.sin(b) * np.sin(t),
+                    np.full(n, radii[2] * np.cos(b)),
+                ]
+            )
+        )
     pos = np.vstack(rows + [centre + [0.0, 0.0, -radii[2]]])
     idx = np.arange(len(rows) * n).reshape(len(rows), n)
     j = np.arange(n)
@@ -127,8 +139,11 @@ def mouth_interior(an: Anatomy, skin: Skin) -> Part:
             y0, y1 = my - 0.9, my - 0.08
         ring_pts = []
         for rr, yy in ((radius, y0), (radius, y1), (radius - 0.55, y1), (radius - 0.55, y0)):
-            ring_pts.append(np.column_stack([arc_c[0] + rr * np.sin(ang), np.full(len(ang), yy),
-                                             arc_c[2] + rr * np.cos(ang)]))
+            ring_pts.append(
+                np.column_stack(
+                    [arc_c[0] + rr * np.sin(ang), np.full(len(ang), yy), arc_c[2] + rr * np.cos(ang)]
+                )
+            )
         p = np.vstack(ring_pts)
         m = len(ang)
         f = []
@@ -159,7 +174,9 @@ def mouth_interior(an: Anatomy, skin: Skin) -> Part:
     tl = np.linspace(0.0, np.pi, 11)[1:-1]
     tlo = np.linspace(0.0, 2.0 * np.pi, 20, endpoint=False)
     la, lo = np.meshgrid(tl, tlo, indexing="ij")
-    td = np.column_stack([(np.sin(la) * np.cos(lo)).ravel(), (np.sin(la) * np.sin(lo)).ravel(), np.cos(la).ravel()])
+    td = np.column_stack(
+        [(np.sin(la) * np.cos(lo)).ravel(), (np.sin(la) * np.sin(lo)).ravel(), np.cos(la).ravel()]
+    )
     td = np.vstack([[0.0, 0.0, 1.0], td, [0.0, 0.0, -1.0]])
     tc = np.array([0.0, my - 1.05 * lf, front_z - 2.2])
     tp = tc + td * np.array([1.65 * hw / 2.5, 0.55, 1.9])

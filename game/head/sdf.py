@@ -25,7 +25,9 @@ def sphere(p: Array, centre: Array | tuple[float, float, float], radius: float) 
     return np.linalg.norm(p - np.asarray(centre), axis=1) - radius
 
 
-def round_cone(p: Array, a: tuple[float, float, float], b: tuple[float, float, float], ra: float, rb: float) -> Array:
+def round_cone(
+    p: Array, a: tuple[float, float, float], b: tuple[float, float, float], ra: float, rb: float
+) -> Array:
     """Capsule from a to b whose radius goes linearly from ra to rb (good enough for ra ~ rb)."""
     a_ = np.asarray(a, dtype=float)
     ab = np.asarray(b, dtype=float) - a_

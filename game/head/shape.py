@@ -64,7 +64,7 @@ def anatomy(p: HeadParams) -> Anatomy:
         chin=(0.0, -10.4 * lf, 8.7 + p.chin_projection),
         gonion=(p.jaw_width / 2.0, -8.2 * lf, 0.3),
         tmj=(min(5.3, p.head_width * 0.345), -1.3, 0.4),
-        ear=(p.head_width * 0.47, -0.9, -1.1),
+        ear=(p.head_width * 0.47, -1.5, -1.2),
         neck_centre_z=-1.3,
         neck_front_y=neck_front_y,
         neck_back_y=-8.6,
@@ -79,6 +79,16 @@ class HeadField:
         self.params = params
         self.a = anatomy(params)
 
+    def bounds(self) -> tuple[Array, Array]:
+        """A box that holds the whole skin above the neck cut with a wide margin (ray marching starts on it)."""
+        p, a = self.params, self.a
+        half_x = p.head_width / 2.0 * max(1.0, p.forehead_width) + 3.5 * p.ear_size + 1.5
+        top = p.crown_height + 2.0
+        front = a.nose_tip[2] + 2.5
+        back = 8.9 - p.head_length - 2.5
+        bottom = a.neck_bottom_y - 4.0
+        return np.array([-half_x, bottom, back]), np.array([half_x, top, front])
+
     def _bend(self, pts: Array) -> Array:
         """Lip space: z bent back toward the mouth corners so the lips follow the teeth arch."""
         hw = self.a.mouth_half_width
@@ -90,8 +100,12 @@ class HeadField:
         lf, lfull, hw = p.lower_face, p.lip_fullness, a.mouth_half_width
         mx, my, mz = a.mouth
         bend = self._bend(pts)
-        upper = sdf.ellipsoid(bend, (0.0, my + 0.38 * lf, mz - 0.6), (hw * 0.98, 0.5 * lfull, 0.55 + 0.12 * lfull))
-        lower = sdf.ellipsoid(bend, (0.0, my - 0.5 * lf, mz - 0.72), (hw * 0.86, 0.58 * lfull, 0.6 + 0.14 * lfull))
+        upper = sdf.ellipsoid(
+            bend, (0.0, my + 0.42 * lf, mz - 0.62), (hw * 1.0, 0.6 * lfull, 0.78 + 0.2 * lfull)
+        )
+        lower = sdf.ellipsoid(
+            bend, (0.0, my - 0.56 * lf, mz - 0.84), (hw * 0.9, 0.7 * lfull, 0.86 + 0.24 * lfull)
+        )
         return upper, lower
 
     def __call__(self, pts: Array) -> Array:
@@ -104,45 +118,72 @@ class HeadField:
         # brows (forehead slope), so the forehead can be upright or sloping without moving the face.
         front = sdf.smoothstep(-3.0, 7.0, z)
         cz = 8.9 - p.head_length / 2.0
-        c = np.column_stack([x / (1.0 + (p.forehead_width - 1.0) * front), y,
-                             z + 0.13 * p.forehead_slope * np.maximum(y - 1.0, 0.0) * front])
+        c = np.column_stack(
+            [
+                x / (1.0 + (p.forehead_width - 1.0) * front),
+                y,
+                z + 0.13 * p.forehead_slope * np.maximum(y - 1.0, 0.0) * front,
+            ]
+        )
         top = p.crown_height
-        cy = 1.6
+        cy = 2.6  # widest at the parietals, well above the eyes (a lower centre gives an egg-shaped head)
         d = sdf.ellipsoid(c, (0.0, cy, cz), (p.head_width / 2.0, top - cy, p.head_length / 2.0))
 
         # Neck: an elliptic column, blended wide so nape and throat flow into skull and jaw.
         nz = a.neck_centre_z
         nr = p.neck_width / 2.0
-        q = np.column_stack([x / nr, (z - nz - 0.06 * (y + 12.0)) / (nr * 0.93)])
+        q = np.column_stack([x / nr, (z - nz - 0.16 * (y + 12.0)) / (nr * 0.9)])
         neck = (np.sqrt(np.einsum("ij,ij->i", q, q)) - 1.0) * nr
         neck = np.maximum(neck, y - 0.0)  # column ends inside the skull
+        # sternocleidomastoids: from behind the ear down and forward to the sternum, a hint of the V
+        scm = sdf.round_cone(
+            m, (0.42 * nr, -3.2, -2.4), (0.13 * nr, a.neck_bottom_y + 0.5, nz + 0.16 * (a.neck_bottom_y + 12.0) + 0.8 * nr), 1.05, 0.75
+        )
+        neck = sdf.smin(neck, scm, 1.2)
         d = sdf.smin(d, neck, 3.0)
 
         # Face mass below the brows and the mandible.
-        d = sdf.smin(d, sdf.ellipsoid(pts, (0.0, -3.2 * lf, 2.3), (6.5, 6.2 * lf, 6.4)), 1.5)
+        d = sdf.smin(d, sdf.ellipsoid(pts, (0.0, -3.0 * lf, 2.3), (6.4, 6.2 * lf, 6.4)), 1.8)
         gx, gy, gz = a.gonion
-        chin_x = 1.9 * p.chin_width
-        ment = (chin_x, a.chin[1] - 0.3 * lf, a.chin[2] - 1.7)
-        jaw = sdf.round_cone(m, (gx - 0.9, gy, gz), ment, 1.1, 1.25)
-        ramus = sdf.round_cone(m, (gx - 0.8, gy + 0.4, gz), (a.tmj[0] - 0.6, a.tmj[1], a.tmj[2] + 0.3), 1.1, 0.9)
-        d = sdf.smin(d, sdf.smin(jaw, ramus, 1.0), 2.2)
-        d = sdf.smin(d, sdf.ellipsoid(pts, (0.0, a.chin[1] + 0.25 * lf, a.chin[2] - 1.75),
-                                      (2.4 * p.chin_width, 1.55 * lf, 1.8)), 1.3)
+        chin_x = 1.6 * p.chin_width
+        ment = (chin_x, a.chin[1] + 0.15 * lf, a.chin[2] - 2.0)
+        jaw = sdf.round_cone(m, (gx - 0.7, gy + 0.2, gz), ment, 1.0, 0.9)
+        ramus = sdf.round_cone(
+            m, (gx - 0.8, gy + 0.4, gz), (a.tmj[0] - 0.6, a.tmj[1], a.tmj[2] + 0.3), 1.1, 0.9
+        )
+        d = sdf.smin(d, sdf.smin(jaw, ramus, 1.0), 2.6)
+        d = sdf.smin(
+            d,
+            sdf.ellipsoid(
+                pts, (0.0, a.chin[1] + 0.3 * lf, a.chin[2] - 1.7), (2.2 * p.chin_width, 1.45 * lf, 1.75)
+            ),
+            2.0,
+        )
         # muzzle: the convexity of the teeth arches under the lips
         mx, my, mz = a.mouth
-        d = sdf.smin(d, sdf.ellipsoid(pts, (0.0, my + 0.6 * lf, mz - 3.6),
-                                      (3.3 * a.mouth_half_width / 2.5, 3.3 * lf, 3.7)), 1.6)
+        d = sdf.smin(
+            d,
+            sdf.ellipsoid(
+                pts, (0.0, my + 0.5 * lf, mz - 3.9), (3.3 * a.mouth_half_width / 2.5, 3.2 * lf, 3.5)
+            ),
+            1.6,
+        )
 
         # Cheekbones (malar eminence) and soft cheeks.
         cb = p.cheekbones
-        d = sdf.smin(d, sdf.ellipsoid(m, (4.35, -1.7, 5.9 + 0.5 * (cb - 1.0)), (1.9, 1.15, 1.6)), 1.1 * cb + 0.3)
-        d = sdf.smin(d, sdf.round_cone(m, (4.7, -1.7, 5.0), (6.3, -1.4, 1.2), 0.75, 0.7), 1.0)
+        d = sdf.smin(
+            d, sdf.ellipsoid(m, (4.3, -1.75, 5.9 + 0.5 * (cb - 1.0)), (2.0, 1.2, 1.6)), 1.3 * cb + 0.4
+        )
+        d = sdf.smin(d, sdf.round_cone(m, (4.7, -1.7, 5.0), (6.3, -1.4, 1.2), 0.55, 0.5), 1.4)
         cf = p.cheek_fullness
-        d = sdf.smin(d, sdf.ellipsoid(m, (3.6, -5.2 * lf, 5.3 + 0.4 * (cf - 1.0)), (2.3, 2.4 * lf, 2.2 * cf)), 1.6)
+        d = sdf.smin(
+            d, sdf.ellipsoid(m, (3.0, -4.1 * lf, 5.6 + 0.4 * (cf - 1.0)), (2.3, 2.5 * lf, 2.3 * cf)), 2.6
+        )
 
         # Temples: a shallow hollow behind the outer brow.
-        d = sdf.ssub(d, sdf.ellipsoid(m, (p.head_width * 0.5 * p.forehead_width - 0.2, 1.6, 4.0),
-                                      (0.9, 1.9, 2.0)), 1.4)
+        d = sdf.ssub(
+            d, sdf.ellipsoid(m, (p.head_width * 0.5 * p.forehead_width - 0.2, 1.6, 4.0), (0.9, 1.9, 2.0)), 1.4
+        )
 
         # Brow ridge and glabella above the eyes.
         ex, ey, ez = a.eye
@@ -153,20 +194,39 @@ class HeadField:
 
         # Eye sockets, then the lid shell: a sphere around the eyeball so a rotation about the eye centre
         # slides the lids over the eye.
-        d = sdf.ssub(d, sdf.ellipsoid(m, (ex + 0.05, ey + 0.05, ez + 1.35), (1.85, 1.4, 1.25)), 0.9)
-        d = sdf.smin(d, sdf.sphere(m, np.array(a.eye), a.lid_radius), 0.45)
+        # (a shallow socket and a wide lid blend: a deep socket makes the lids read as rings)
+        d = sdf.ssub(d, sdf.ellipsoid(m, (ex + 0.05, ey + 0.25, ez + 1.6), (1.8, 1.2, 1.1)), 0.9)
+        d = sdf.smin(d, sdf.sphere(m, np.array(a.eye), a.lid_radius), 0.75)
+        d = sdf.smin(d, sdf.ellipsoid(m, (ex + 0.1, ey - 1.35, ez + 0.75), (1.7, 0.75, 0.85)), 0.8)
+        d = sdf.smin(d, sdf.ellipsoid(m, (ex + 0.05, ey + 0.95, ez + 0.75), (1.65, 0.5, 0.9)), 0.6)
 
-        # Nose: bridge, tip, wings, columella; nostrils carved from below.
+        # Nose: a narrow bridge widening to the tip, a two-lobed tip, alar wings set off from the cheek by
+        # their crease, a columella, and nostrils carved as real openings.
         tx, ty, tz = a.nose_tip
         nw = p.nose_width
         tz -= 0.8
-        bridge = sdf.round_cone(np.column_stack([x * 1.25, y, z]), a.nasion, (0.0, ty + 0.3, tz - 0.1), 0.55, 0.8)
-        d = sdf.smin(d, bridge, 0.7)
-        d = sdf.smin(d, sdf.ellipsoid(pts, (0.0, ty, tz), (0.95, 0.85, 0.82)), 0.5)
-        alar_y = ty - 0.65 * p.nose_length
-        d = sdf.smin(d, sdf.ellipsoid(m, (1.3 * nw, alar_y, tz - 1.3), (0.72, 0.62, 0.9)), 0.55)
-        d = sdf.smin(d, sdf.ellipsoid(pts, (0.0, alar_y - 0.05, tz - 1.5), (1.3 * nw, 0.55, 1.3)), 0.5)
-        d = sdf.ssub(d, sdf.ellipsoid(m, (0.62 * nw, alar_y - 0.42, tz - 0.75), (0.38 * nw, 0.2, 0.55)), 0.25)
+        bridge = sdf.round_cone(
+            np.column_stack([x * 1.15, y, z]),
+            (0.0, a.nasion[1], a.nasion[2] - 0.3),
+            (0.0, ty + 0.45, tz - 0.3),
+            0.55,
+            0.75,
+        )
+        d = sdf.smin(d, bridge, 1.0)
+        d = sdf.smin(d, sdf.ellipsoid(m, (0.28, ty, tz - 0.05), (0.62, 0.66, 0.72)), 0.5)
+        alar_y = ty - 0.62 * p.nose_length
+        ala_c = (1.05 * nw, alar_y, tz - 1.3)
+        d = sdf.smin(d, sdf.ellipsoid(m, ala_c, (0.55 * nw, 0.5, 0.78)), 0.45)
+        d = sdf.smin(d, sdf.ellipsoid(pts, (0.0, alar_y - 0.05, tz - 1.55), (1.0 * nw, 0.45, 1.1)), 0.6)
+        # alar-facial groove around the back of each wing, and the crease above it
+        d = sdf.ssub(d, sdf.ellipsoid(m, (1.6 * nw + 0.05, alar_y + 0.05, tz - 1.75), (0.2, 0.65, 0.55)), 0.35)
+        d = sdf.ssub(d, sdf.ellipsoid(m, (1.0 * nw, alar_y + 0.55, tz - 0.95), (0.5 * nw, 0.1, 0.45)), 0.25)
+        # nostrils: teardrop cavities pointing along the rays toward RAY_CENTRE, so the star-shaped skin can
+        # follow them in (the rays see the nose's underside from below and front)
+        nos = np.array([0.52 * nw, alar_y - 0.46, tz - 1.15])
+        u = (RAY_CENTRE * np.array([0.0, 1.0, 1.0]) - nos) / np.linalg.norm(RAY_CENTRE - nos)
+        nq = np.column_stack([(m[:, 0] - nos[0]) * 1.45 + nos[0], y, z])
+        d = sdf.ssub(d, sdf.round_cone(nq, tuple(nos - 0.3 * u), tuple(nos + 0.6 * u), 0.24, 0.15), 0.12)
 
         # Lips: bent ellipsoids following the teeth arch, split by a groove along the lip line.
         hw = a.mouth_half_width
@@ -174,7 +234,7 @@ class HeadField:
         upper, lower = self.lips(pts)
         d = sdf.smin(d, upper, 0.4)
         d = sdf.smin(d, lower, 0.4)
-        d = sdf.ssub(d, sdf.ellipsoid(bend, (0.0, my, mz), (hw * 1.02, 0.1, 1.3)), 0.18)
+        d = sdf.ssub(d, sdf.ellipsoid(bend, (0.0, my, mz), (hw * 0.92, 0.1, 1.3)), 0.18)
         # philtrum groove and the fold between lower lip and chin
         d = sdf.ssub(d, sdf.ellipsoid(pts, (0.0, my + 1.25 * lf, mz - 0.1), (0.28, 0.6 * lf, 0.2)), 0.3)
         d = sdf.ssub(d, sdf.ellipsoid(bend, (0.0, my - 1.45 * lf, mz - 0.35), (1.7, 0.35, 0.45)), 0.5)
@@ -186,10 +246,21 @@ class HeadField:
         tilt = np.radians(14.0)
         ry = er[:, 1] * np.cos(tilt) + er[:, 2] * np.sin(tilt)
         rz = -er[:, 1] * np.sin(tilt) + er[:, 2] * np.cos(tilt)
-        flare = er[:, 0] - 0.35 * (rz + 1.0)  # back edge stands away from the skull
+        flare = er[:, 0] - 0.18 * (1.0 - rz)  # back edge stands away from the skull
         el = np.column_stack([flare, ry, rz])
-        pinna = sdf.ellipsoid(el, (0.35, 0.0, 0.0), (0.55, 3.1 * es, 1.75 * es))
-        d = sdf.smin(d, pinna, 0.5)
-        d = sdf.ssub(d, sdf.ellipsoid(el, (0.95, -0.45 * es, 0.15), (0.45, 1.2 * es, 0.8 * es)), 0.35)
-        d = sdf.ssub(d, sdf.ellipsoid(el, (0.95, 1.35 * es, -0.05), (0.3, 0.7 * es, 0.85 * es)), 0.3)
+        pinna = sdf.ellipsoid(el, (0.1, 0.1 * es, 0.0), (0.5, 3.0 * es, 1.6 * es))
+        # helix: a tube rolled along the shell's rim (stops at the lobe, which stays a soft pad)
+        rim_q = np.column_stack([(el[:, 1] - 0.1 * es) / (2.85 * es), el[:, 2] / (1.45 * es)])
+        rim_r = np.sqrt(np.einsum("ij,ij->i", rim_q, rim_q))
+        rim_d = (rim_r - 1.0) * 1.5 * es
+        helix = np.sqrt(rim_d**2 + (el[:, 0] - 0.42) ** 2) - 0.27 * es
+        helix = np.maximum(helix, -(el[:, 1] + 1.4 * es) - 0.0)  # no rim along the lobe
+        shell = sdf.smin(pinna, helix, 0.25)
+        d = sdf.smin(d, shell, 0.9)
+        # concha (the bowl at the canal), scapha (the groove inside the helix)
+        d = sdf.ssub(d, sdf.ellipsoid(el, (0.72, -0.35 * es, 0.3 * es), (0.42, 0.95 * es, 0.65 * es)), 0.35)
+        d = sdf.ssub(d, sdf.ellipsoid(el, (0.7, 1.35 * es, -0.15 * es), (0.2, 1.0 * es, 0.75 * es)), 0.25)
+        # antihelix ridge between them, and the tragus flap in front of the bowl
+        d = sdf.smin(d, sdf.round_cone(el, (0.55, 0.3 * es, -0.6 * es), (0.5, 1.6 * es, 0.5 * es), 0.17, 0.14), 0.2)
+        d = sdf.smin(d, sdf.ellipsoid(el, (0.35, -0.55 * es, 1.25 * es), (0.3, 0.42 * es, 0.28)), 0.3)
         return d

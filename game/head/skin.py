@@ -14,6 +14,7 @@ every ray from RAY_CENTRE meets the skin once.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -27,8 +28,9 @@ Array = np.ndarray
 
 EYE_RING_STEPS = np.array([0.0, 0.02, 0.05, 0.09, 0.14, 0.2, 0.27, 0.35, 0.44, 0.54, 0.65, 0.77, 0.89, 1.0])
 EYE_TUCK = (1.0, 0.62, 0.24, 0.06)  # fraction of the pull toward the eyeball for the inner rings
-MOUTH_RING_STEPS = np.array([0.0, 0.015, 0.04, 0.075, 0.12, 0.17, 0.23, 0.3, 0.38, 0.47, 0.57, 0.68, 0.8, 0.9,
-                             1.0])
+MOUTH_RING_STEPS = np.array(
+    [0.0, 0.015, 0.04, 0.075, 0.12, 0.17, 0.23, 0.3, 0.38, 0.47, 0.57, 0.68, 0.8, 0.9, 1.0]
+)
 MOUTH_TUCK = (1.0, 0.78, 0.5, 0.24, 0.08)
 MOUTH_DEPTH = 1.0  # how far the lip margin rolls into the mouth (cm along its ray)
 
@@ -86,7 +88,9 @@ class _RingSpec:
 
     def ring(self, k: int) -> Array:
         a, bu, bd = self.axes
-        outer = np.column_stack([self.side * a * np.cos(self.t), np.where(np.sin(self.t) > 0, bu, bd) * np.sin(self.t)])
+        outer = np.column_stack(
+            [self.side * a * np.cos(self.t), np.where(np.sin(self.t) > 0, bu, bd) * np.sin(self.t)]
+        )
         outer = outer + self.centre
         s = self.steps[k]
         return self.ring0 * (1.0 - s) + outer * s
@@ -109,11 +113,13 @@ def _eye_spec(an: Anatomy, side: float, n: int) -> _RingSpec:
     # Lid margin on the lid shell, in eye-local (lateral, up): an almond whose corners are pointed and whose
     # outer corner sits `canthal_tilt` higher than the inner one.
     half_w = 1.28 * an.eye_radius / 1.2
-    up = 0.52 * p.eye_opening
-    down = 0.44 * p.eye_opening
+    up = 0.47 * p.eye_opening  # the upper lid covers the top of the iris, as in a relaxed gaze
+    down = 0.4 * p.eye_opening
     c, s = np.cos(t), np.sin(t)
     lat = half_w * c
-    h = np.where(s > 0, up * s * np.abs(s) ** 0.35 * (1.0 - 0.12 * c), down * s * np.abs(s) ** 0.6 * (1.0 + 0.1 * c))
+    h = np.where(
+        s > 0, up * s * np.abs(s) ** 0.35 * (1.0 - 0.12 * c), down * s * np.abs(s) ** 0.6 * (1.0 + 0.1 * c)
+    )
     h = h + 0.5 * p.canthal_tilt * c + 0.03
     rs = an.lid_radius
     zl = np.sqrt(np.maximum(rs * rs - lat * lat - h * h, 0.05))
@@ -122,8 +128,9 @@ def _eye_spec(an: Anatomy, side: float, n: int) -> _RingSpec:
     zp = ez + 1.2
     ring0 = _to_plane(margin, zp)
     centre = _to_plane(np.array([[side * (ex + 0.1), ey + 0.1, ez + rs]]), zp)[0]
-    return _RingSpec(f"eye_{'L' if side > 0 else 'R'}", zp, ring0, centre, (2.2, 1.55, 1.75), EYE_RING_STEPS, t,
-                     side)
+    return _RingSpec(
+        f"eye_{'L' if side > 0 else 'R'}", zp, ring0, centre, (2.2, 1.55, 1.75), EYE_RING_STEPS, t, side
+    )
 
 
 def _mouth_spec(an: Anatomy, n: int) -> _RingSpec:
@@ -140,8 +147,9 @@ def _mouth_spec(an: Anatomy, n: int) -> _RingSpec:
     lf = an.p.lower_face
     gap = 0.09 * np.sin(t) * np.abs(np.sin(t)) ** 0.2 * (1.0 - np.cos(t) ** 2) ** 0.5
     ring0 = np.column_stack([a0 * np.cos(t), gap])
-    return _BentRingSpec("mouth", zp, ring0, centre, (a0 + 1.35, 1.45 * lf, 1.55 * lf), MOUTH_RING_STEPS, t, 1.0,
-                         bend)
+    return _BentRingSpec(
+        "mouth", zp, ring0, centre, (a0 + 1.35, 1.45 * lf, 1.55 * lf), MOUTH_RING_STEPS, t, 1.0, bend
+    )
 
 
 @dataclass
@@ -182,7 +190,34 @@ def _fibonacci_dirs(n: int, towards: Array, squeeze: float) -> Array:
     az = np.arctan2(d[:, 1], d[:, 0])
     alpha2 = alpha - squeeze * np.sin(alpha)
     sa = np.sin(alpha2)
-    return (np.cos(alpha2)[:, None] * w + (sa * np.cos(az))[:, None] * u + (sa * np.sin(az))[:, None] * v)
+    return np.cos(alpha2)[:, None] * w + (sa * np.cos(az))[:, None] * u + (sa * np.sin(az))[:, None] * v
+
+
+def _dense_patches(an: Anatomy) -> list[tuple[Callable[[Array], Array], float]]:
+    """(inside(dirs) -> mask, density factor) for the nose and both ears."""
+    tx, ty, tz = an.nose_tip
+    nose_c = np.array([0.0, 0.5 * (an.nasion[1] + an.subnasale[1]) - 0.3])
+    nose_a = np.array([1.9 * an.p.nose_width + 0.4, 0.5 * (an.nasion[1] - an.subnasale[1]) + 0.9])
+
+    def nose(d: Array) -> Array:
+        ok = d[:, 2] > 0.3
+        t = (9.0 - RAY_CENTRE[2]) / np.where(ok, d[:, 2], 1.0)
+        q = (RAY_CENTRE[:2] + t[:, None] * d[:, :2] - nose_c) / nose_a
+        return ok & (np.einsum("ij,ij->i", q, q) < 1.0)
+
+    ex, ey, ez = an.ear
+    es = an.p.ear_size
+    ear_c = np.array([ey + 0.2, ez - 0.2])
+    ear_a = np.array([3.7 * es, 2.4 * es])
+
+    def ears(d: Array) -> Array:
+        ax = np.abs(d[:, 0])
+        ok = ax > 0.3
+        t = (ex - RAY_CENTRE[0] * np.sign(d[:, 0])) / np.where(ok, ax, 1.0)
+        q = (RAY_CENTRE[1:] + t[:, None] * d[:, 1:] - ear_c) / ear_a
+        return ok & (np.einsum("ij,ij->i", q, q) < 1.0)
+
+    return [(nose, 4.0), (ears, 2.5)]
 
 
 def _eyeball_hit(dirs: Array, centre: Array, radius: float) -> tuple[Array, Array]:
@@ -233,7 +268,8 @@ def _neck_frame(an: Anatomy, frac: float) -> tuple[Array, Array, Array, Array]:
     return origin, e1, e2, normal
 
 
-def build_skin(params: HeadParams, detail: Detail = Detail()) -> tuple[Skin, HeadField]:
+def build_skin(params: HeadParams, detail: Detail | None = None) -> tuple[Skin, HeadField]:
+    detail = detail or Detail()
     fld = HeadField(params)
     an = fld.a
     n_eye = detail.count(72, 24)
@@ -260,14 +296,23 @@ def build_skin(params: HeadParams, detail: Detail = Detail()) -> tuple[Skin, Hea
 
     # --- background directions
     face_dir = np.array([0.0, -2.0, 9.0]) - RAY_CENTRE
-    bg = _fibonacci_dirs(detail.count(11000, 800), face_dir, 0.5)
+    n_bg = detail.count(11000, 800)
+    bg = _fibonacci_dirs(n_bg, face_dir, 0.5)
+    # The nose's sides and the ear rims stand almost parallel to the rays, so an even spread of directions
+    # samples them with long slivers (stair-stepped shading). Denser lattices replace the spread there.
+    patches = _dense_patches(an)
+    dense = [bg[~np.any([inside(bg) for inside, _ in patches], axis=0)]]
+    for inside, factor in patches:
+        fine = _fibonacci_dirs(int(n_bg * factor), face_dir, 0.5)
+        dense.append(fine[inside(fine)])
+    bg = np.concatenate(dense)
     keep = np.ones(len(bg), bool)
     for sp in specs:
         outer = sp.ring(len(sp.steps) - 1)
         spacing = float(np.mean(np.linalg.norm(outer - np.roll(outer, 1, axis=0), axis=1)))
         keep &= ~sp.inside_outer(bg, 0.75 * spacing)
     bg = bg[keep]
-    r_bg = trace_inward(fld, RAY_CENTRE, bg)
+    r_bg = trace_inward(fld, RAY_CENTRE, bg, box=fld.bounds())
     p_bg = RAY_CENTRE + r_bg[:, None] * bg
     o, _, _, normal = _neck_frame(an, 0.0)
     above = (p_bg - o) @ normal > 0.8 * neck_spacing
@@ -289,14 +334,14 @@ def build_skin(params: HeadParams, detail: Detail = Detail()) -> tuple[Skin, Hea
     ring_idx: dict[str, list[Array]] = {}
     ring_dirs = [[_plane_dir(sp.ring(k), sp.z_plane) for k in range(len(sp.steps))] for sp in specs]
     flat = np.concatenate([d for per in ring_dirs for d in per])
-    r_flat = trace_inward(fld, RAY_CENTRE, flat)
+    r_flat = trace_inward(fld, RAY_CENTRE, flat, box=fld.bounds())
     at = 0
-    for sp, per in zip(specs, ring_dirs):
+    for sp, per in zip(specs, ring_dirs, strict=True):
         K = len(sp.steps) - 1
         rows: list[Array] = [np.empty(0, int)] * (K + 1)
         rs = []
         for d in per:
-            rs.append(r_flat[at:at + len(d)])
+            rs.append(r_flat[at : at + len(d)])
             at += len(d)
         for k in range(K, -1, -1):
             d = per[k]
@@ -358,7 +403,9 @@ def build_skin(params: HeadParams, detail: Detail = Detail()) -> tuple[Skin, Hea
 
 
 def vertex_normals(positions: Array, faces: Array) -> Array:
-    fn = np.cross(positions[faces[:, 1]] - positions[faces[:, 0]], positions[faces[:, 2]] - positions[faces[:, 0]])
+    fn = np.cross(
+        positions[faces[:, 1]] - positions[faces[:, 0]], positions[faces[:, 2]] - positions[faces[:, 0]]
+    )
     vn = np.zeros_like(positions)
     for k in range(3):
         np.add.at(vn, faces[:, k], fn)

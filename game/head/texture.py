@@ -10,9 +10,9 @@ from __future__ import annotations
 import numpy as np
 from PIL import Image
 from scipy import ndimage
-from scipy.interpolate import LinearNDInterpolator, NearestNDInterpolator
 
 from game.head.noise import fractal
+from game.head.raster import rasterize
 from game.head.shape import HeadField
 
 Array = np.ndarray
@@ -25,28 +25,21 @@ def _gauss(p: Array, centre: tuple[float, float, float] | Array, sigma: float | 
     return np.exp(-0.5 * np.einsum("...j,...j->...", d, d))
 
 
-def texel_positions(uv: Array, positions: Array, size: int) -> Array:
-    """Skin position seen by each texel (size x size x 3, row 0 = top = v 1)."""
-    half = size // 2
-    g = (np.arange(half) + 0.5) / half
-    uu, vv = np.meshgrid(g, 1.0 - g)
-    q = np.column_stack([uu.ravel(), vv.ravel()])
-    lin = LinearNDInterpolator(uv, positions)(q)
-    bad = np.isnan(lin[:, 0])
-    if bad.any():
-        lin[bad] = NearestNDInterpolator(uv, positions)(q[bad])
-    grid = lin.reshape(half, half, 3)
-    return np.stack([ndimage.zoom(grid[..., k], 2, order=1, mode="nearest") for k in range(3)], axis=-1)
+def texel_positions(corner_uv: Array, corner_pos: Array, size: int) -> Array:
+    """Skin position seen by each texel (size x size x 3, row 0 = top = v 1), from the mesh triangles."""
+    return rasterize(corner_uv, corner_pos, size)
 
 
 def _mix(base: Array, colour: tuple[float, float, float], w: Array) -> Array:
     return base * (1.0 - w[..., None]) + np.asarray(colour) * w[..., None]
 
 
-def skin_textures(fld: HeadField, uv: Array, positions: Array, size: int = SKIN_SIZE) -> tuple[Image.Image,
-                                                                                            Image.Image]:
+def skin_textures(
+    fld: HeadField, corner_uv: Array, corner_pos: Array, size: int = SKIN_SIZE
+) -> tuple[Image.Image, Image.Image]:
+    """corner_uv (F, 3, 2) and corner_pos (F, 3, 3): the skin triangles in texture and model space."""
     an = fld.a
-    P = texel_positions(uv, positions, size)
+    P = texel_positions(corner_uv, corner_pos, size)
     flat = P.reshape(-1, 3)
     mirror = np.column_stack([np.abs(flat[:, 0]), flat[:, 1], flat[:, 2]]).reshape(P.shape)
     shape = (size, size)
@@ -62,20 +55,26 @@ def skin_textures(fld: HeadField, uv: Array, positions: Array, size: int = SKIN_
     mx, my, mz = an.mouth
     tx, ty, tz = an.nose_tip
     # redness: cheeks, nose, ears, chin, around the eyes
-    red = (0.55 * _gauss(mirror, (3.7, -3.6, 7.0), (1.5, 1.5, 2.0))
-           + 0.45 * _gauss(P, (0.0, ty - 0.3, tz - 0.6), (1.1, 0.9, 1.2))
-           + 0.35 * _gauss(mirror, an.ear, (1.4, 2.6, 2.0))
-           + 0.2 * _gauss(P, an.chin, (1.6, 1.0, 1.5))
-           + 0.25 * _gauss(mirror, (ex, ey, ez + 1.3), (1.5, 1.0, 1.0)))
+    red = (
+        0.55 * _gauss(mirror, (3.7, -3.6, 7.0), (1.5, 1.5, 2.0))
+        + 0.45 * _gauss(P, (0.0, ty - 0.3, tz - 0.6), (1.1, 0.9, 1.2))
+        + 0.35 * _gauss(mirror, an.ear, (1.4, 2.6, 2.0))
+        + 0.2 * _gauss(P, an.chin, (1.6, 1.0, 1.5))
+        + 0.25 * _gauss(mirror, (ex, ey, ez + 1.3), (1.5, 1.0, 1.0))
+    )
     red = np.clip(red * (1.0 + 0.3 * blotch), 0.0, 1.0)
     col = _mix(col, (0.84, 0.49, 0.46), 0.42 * red)
 
     # short-cropped scalp hair above a hairline
-    hairline = 6.3 + 0.6 * np.clip(np.abs(P[..., 0]) - 2.0, 0.0, 3.0) - 0.15 * np.clip(P[..., 2], 0.0, 9.0) * 0.0
-    scalp = (np.clip((P[..., 1] - hairline) / 0.8, 0.0, 1.0)
-             * np.clip((P[..., 1] - 1.5 + 0.25 * np.maximum(P[..., 2] + 2.0, 0.0)) / 1.5, 0.0, 1.0))
+    hairline = (
+        6.3 + 0.6 * np.clip(np.abs(P[..., 0]) - 2.0, 0.0, 3.0) - 0.15 * np.clip(P[..., 2], 0.0, 9.0) * 0.0
+    )
+    scalp = np.clip((P[..., 1] - hairline) / 0.8, 0.0, 1.0) * np.clip(
+        (P[..., 1] - 1.5 + 0.25 * np.maximum(P[..., 2] + 2.0, 0.0)) / 1.5, 0.0, 1.0
+    )
     behind_ear = np.clip((-P[..., 2] - 1.0) / 1.5, 0.0, 1.0) * np.clip((P[..., 1] + 5.5) / 2.0, 0.0, 1.0)
     scalp = np.maximum(scalp, behind_ear * np.clip((np.abs(P[..., 0]) - 3.0), 0, 1))
+    scalp = ndimage.gaussian_filter(scalp, 6.0, mode="nearest")
     col = _mix(col, (0.36, 0.27, 0.22), 0.45 * scalp * (0.75 + 0.25 * pores))
 
     # brows: a tapered arch above each eye, with stroke-like streaks
@@ -85,27 +84,30 @@ def skin_textures(fld: HeadField, uv: Array, positions: Array, size: int = SKIN_
     thick = 0.5 - 0.28 * s
     inside = np.clip((thick - np.abs(P[..., 1] - brow_y)) / 0.12, 0.0, 1.0)
     inside *= np.clip((bx - (ex - 2.05)) / 0.35, 0.0, 1.0) * np.clip((ex + 2.1 - bx) / 0.4, 0.0, 1.0)
-    inside *= (P[..., 2] > 4.0)
+    inside *= P[..., 2] > 4.0
     rng = np.random.default_rng(SEED + 3)
     streak = ndimage.gaussian_filter(rng.random(shape), (0.6, 5.0), mode="wrap")
     streak = (streak - streak.mean()) / (streak.std() + 1e-9)
     brow = inside * np.clip(0.65 + 0.35 * streak, 0.0, 1.0)
-    col = _mix(col, (0.27, 0.19, 0.14), 0.85 * brow)
+    col = _mix(col, (0.3, 0.21, 0.16), 0.72 * brow)
 
     # lips: vermilion from the lip bodies; the rolled-in margins darker
     upper, lower = fld.lips(flat)
     lipd = np.minimum(upper, lower).reshape(shape)
     lip = np.clip((0.06 - lipd) / 0.08, 0.0, 1.0) * (P[..., 2] > mz - 2.5)
     col = _mix(col, (0.72, 0.38, 0.37), 0.8 * lip * (0.9 + 0.1 * fine))
-    inner = np.clip((mz - 0.75 - P[..., 2]) / 0.4, 0.0, 1.0) * _gauss(P, (0.0, my, mz - 1.0), (an.mouth_half_width, 0.9, 1.5))
+    inner = np.clip((mz - 0.75 - P[..., 2]) / 0.4, 0.0, 1.0) * _gauss(
+        P, (0.0, my, mz - 1.0), (an.mouth_half_width, 0.9, 1.5)
+    )
     col = _mix(col, (0.5, 0.2, 0.2), 0.85 * inner)
 
     # lid margins and the inner corners pinker; nostrils dark inside
     eye_d = np.linalg.norm(mirror - np.asarray(an.eye), axis=-1)
     margin = np.clip((an.lid_radius - 0.02 - eye_d) / 0.12, 0.0, 1.0)
     col = _mix(col, (0.78, 0.45, 0.45), 0.7 * margin)
-    nost = _gauss(mirror, (0.62 * an.p.nose_width, ty - 0.65 * an.p.nose_length - 0.3, tz - 1.5),
-                  (0.3, 0.18, 0.45))
+    nost = _gauss(
+        mirror, (0.55 * an.p.nose_width, ty - 0.6 * an.p.nose_length - 0.45, tz - 1.5), (0.22, 0.12, 0.35)
+    )
     col = _mix(col, (0.25, 0.12, 0.1), 0.9 * np.clip(nost * 1.6, 0, 1))
 
     col *= (1.0 + 0.03 * pores)[..., None]
@@ -116,7 +118,9 @@ def skin_textures(fld: HeadField, uv: Array, positions: Array, size: int = SKIN_
     h += 0.8 * brow * streak
     lip_lines = np.sin(P[..., 0] * 2 * np.pi / 0.12 + 2.0 * fine)
     h += 0.6 * lip * lip_lines
-    forehead = np.clip((P[..., 1] - 3.0) / 1.0, 0, 1) * np.clip((5.8 - P[..., 1]) / 1.0, 0, 1) * (P[..., 2] > 5.0)
+    forehead = (
+        np.clip((P[..., 1] - 3.0) / 1.0, 0, 1) * np.clip((5.8 - P[..., 1]) / 1.0, 0, 1) * (P[..., 2] > 5.0)
+    )
     h += 0.5 * forehead * np.sin(P[..., 1] * 2 * np.pi / 0.9 + 1.5 * blotch)
     h = h * (1.0 - scalp) + scalp * 0.8 * pores
     gy, gx = np.gradient(h)
@@ -144,7 +148,9 @@ def eye_texture(eye_radius: float, size: int = 256) -> Image.Image:
     vein = np.clip((r - iris_r * 1.3) / 0.4, 0, 1) * np.clip(0.5 + 0.5 * st, 0, 1)
     col = _mix(col, (0.85, 0.6, 0.58), 0.35 * vein)
     t = np.clip((r - pupil_r) / (iris_r - pupil_r), 0.0, 1.0)
-    iris = np.array([0.36, 0.25, 0.14]) * (1.0 - t[..., None] * 0.2) + np.array([0.2, 0.22, 0.1]) * (t[..., None] ** 2)
+    iris = np.array([0.36, 0.25, 0.14]) * (1.0 - t[..., None] * 0.2) + np.array([0.2, 0.22, 0.1]) * (
+        t[..., None] ** 2
+    )
     iris = iris * (1.0 + 0.25 * st[..., None])
     ring = np.clip((t - 0.82) / 0.18, 0, 1)
     iris = iris * (1.0 - 0.6 * ring[..., None])

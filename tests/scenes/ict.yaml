@@ -12,110 +12,163 @@ mesh:
 landmarks: ict_landmarks.yaml
 camera:
   distance: 1.4
+zones:  # the thesis' five, as in data/default.yaml (both heads are in cm)
+  # Thesis rectangles: the top edge stays, the brow below it follows up/down (Q/A, W/S, E/D).
+  - name: brow_R
+    shape: rectangle
+    corners:
+      - {at: brow_R_outer, offset: [-0.7, -0.9, -1.5]}
+      - {at: brow_R_inner, offset: [0.0, -0.9, -1.5]}
+      - {at: brow_R_inner, offset: [0.0, 1.7, 1.0]}
+      - {at: brow_R_outer, offset: [-0.7, 1.7, 2.0]}
+    keys: {increase: Q, decrease: A}
+    range: [-0.5, 0.5]
+    rate: 0.8
+  - name: brow_inner
+    shape: rectangle
+    corners:
+      - {at: brow_R_inner, offset: [0.0, -0.9, -1.5]}
+      - {at: brow_L_inner, offset: [0.0, -0.9, -1.5]}
+      - {at: brow_L_inner, offset: [0.0, 1.7, 1.0]}
+      - {at: brow_R_inner, offset: [0.0, 1.7, 1.0]}
+    keys: {increase: W, decrease: S}
+    range: [-0.5, 0.5]
+    rate: 0.8
+  - name: brow_L
+    shape: rectangle
+    corners:
+      - {at: brow_L_inner, offset: [0.0, -0.9, -1.5]}
+      - {at: brow_L_outer, offset: [0.7, -0.9, -1.5]}
+      - {at: brow_L_outer, offset: [0.7, 1.7, 2.0]}
+      - {at: brow_L_inner, offset: [0.0, 1.7, 1.0]}
+    keys: {increase: E, decrease: D}
+    range: [-0.5, 0.5]
+    rate: 0.8
+  # Thesis triangles: the root (first corner) sits toward the mouth; the corner moves away from it (R/F, T/G).
+  - name: lip_corner_R
+    shape: triangle
+    root: 0
+    corners:
+      - {at: lip_corner_R, offset: [1.7, 0.0, 3.0]}
+      - {at: lip_corner_R, offset: [-2.0, 2.0, -3.0]}
+      - {at: lip_corner_R, offset: [-2.0, -2.0, -3.0]}
+    keys: {increase: R, decrease: F}
+    range: [-0.3, 0.3]
+    rate: 0.6
+  - name: lip_corner_L
+    shape: triangle
+    root: 0
+    corners:
+      - {at: lip_corner_L, offset: [-1.7, 0.0, 3.0]}
+      - {at: lip_corner_L, offset: [2.0, 2.0, -3.0]}
+      - {at: lip_corner_L, offset: [2.0, -2.0, -3.0]}
+    keys: {increase: T, decrease: G}
+    range: [-0.3, 0.3]
+    rate: 0.6
 action_units: ../../data/facs.yaml
 expressions: ../../data/facs.yaml
 muscles:
   - name: frontalis_inner_R
     type: sheet
     fibres: 4
-    attachments: [{at: forehead_center, offset: [-0.4, 3, -1.5]}, {at: forehead_center, offset: [-2.6, 3, -1.8]}]
-    insertions: [{at: brow_R_inner, offset: [0.7, 0, 0]}, {at: brow_R_inner, offset: [-1.4, 0.2, -0.2]}]
-    angle: 22
+    attachments: [{at: forehead_center, offset: [-0.79, 1.98, 0.78]}, {at: forehead_center, offset: [-5.51, 2.39, -0.51]}]
+    insertions: [{at: brow_R_inner, offset: [-0.29, -0.11, 1.92]}, {at: brow_R_inner, offset: [-3.08, 1.52, 0.48]}]
+    angle: 31.88
     falloff_start: 1
-    falloff_end: 1.45
-    strength: 0.09
+    falloff_end: 1.4
+    strength: 0.14
     slide: true
   - name: frontalis_inner_L
     type: sheet
     fibres: 4
-    attachments: [{at: forehead_center, offset: [0.4, 3, -1.5]}, {at: forehead_center, offset: [2.6, 3, -1.8]}]
-    insertions: [{at: brow_L_inner, offset: [-0.7, 0, 0]}, {at: brow_L_inner, offset: [1.4, 0.2, -0.2]}]
-    angle: 22
+    attachments: [{at: forehead_center, offset: [0.79, 1.98, 0.78]}, {at: forehead_center, offset: [5.51, 2.39, -0.51]}]
+    insertions: [{at: brow_L_inner, offset: [0.29, -0.11, 1.92]}, {at: brow_L_inner, offset: [3.08, 1.52, 0.48]}]
+    angle: 31.88
     falloff_start: 1
-    falloff_end: 1.45
-    strength: 0.09
+    falloff_end: 1.4
+    strength: 0.14
     slide: true
   - name: frontalis_outer_R
     type: sheet
     fibres: 4
-    attachments: [{at: forehead_center, offset: [-2.6, 3, -1.8]}, {at: forehead_center, offset: [-5, 2.5, -3.5]}]
-    insertions: [brow_R_mid, brow_R_outer]
-    angle: 22
+    attachments: [{at: forehead_center, offset: [-3.04, 2.98, -1.61]}, {at: forehead_center, offset: [-7.92, 1.65, -3.6]}]
+    insertions: [{at: brow_R_mid, offset: [-0.64, 0.19, 1.32]}, {at: brow_R_outer, offset: [0.77, 0.33, 1.12]}]
+    angle: 34.01
     falloff_start: 1
-    falloff_end: 1.45
-    strength: 0.13
+    falloff_end: 1.25
+    strength: 0.14
     slide: true
   - name: frontalis_outer_L
     type: sheet
     fibres: 4
-    attachments: [{at: forehead_center, offset: [2.6, 3, -1.8]}, {at: forehead_center, offset: [5, 2.5, -3.5]}]
-    insertions: [brow_L_mid, brow_L_outer]
-    angle: 22
+    attachments: [{at: forehead_center, offset: [3.04, 2.98, -1.61]}, {at: forehead_center, offset: [7.92, 1.65, -3.6]}]
+    insertions: [{at: brow_L_mid, offset: [0.64, 0.19, 1.32]}, {at: brow_L_outer, offset: [-0.77, 0.33, 1.12]}]
+    angle: 34.01
     falloff_start: 1
-    falloff_end: 1.45
-    strength: 0.13
+    falloff_end: 1.25
+    strength: 0.14
     slide: true
   - name: corrugator_R
     type: linear
-    attachment: {at: glabella, offset: [-0.6, -0.9, -0.4]}
-    insertion: {at: brow_R_mid, offset: [0.3, 0, 0]}
-    angle: 35
-    strength: 0.22
+    attachment: {at: glabella, offset: [4.32, -6.8, 7.24]}
+    insertion: {at: brow_R_mid, offset: [-3.07, 0.51, 7.73]}
+    angle: 43.35
+    strength: 0.11
     slide: true
   - name: corrugator_L
     type: linear
-    attachment: {at: glabella, offset: [0.6, -0.9, -0.4]}
-    insertion: {at: brow_L_mid, offset: [-0.3, 0, 0]}
-    angle: 35
-    strength: 0.22
+    attachment: {at: glabella, offset: [-4.32, -6.8, 7.24]}
+    insertion: {at: brow_L_mid, offset: [3.07, 0.51, 7.73]}
+    angle: 43.35
+    strength: 0.11
     slide: true
   - name: orbicularis_oculi_R
     type: sphincter
-    center: {at: eye_R_center, offset: [0, 0.6, 1.6]}
-    width: 6
-    height: 6
-    depth: 3
-    inner: 0.45
-    strength: 0.14
-    protrude: 0.1
-    sector: [190, 350]
+    center: {at: eye_R_center, offset: [-1.79, 0.41, -0.67]}
+    width: 6.14
+    height: 14
+    depth: 4
+    inner: 0.34
+    strength: 0.45
+    protrude: 0.23
+    sector: [209.64, 303.99]
   - name: orbicularis_oculi_L
     type: sphincter
-    center: {at: eye_L_center, offset: [-0, 0.6, 1.6]}
-    width: 6
-    height: 6
-    depth: 3
-    inner: 0.45
-    strength: 0.14
-    protrude: 0.1
-    sector: [-170, -10]
+    center: {at: eye_L_center, offset: [1.79, 0.41, -0.67]}
+    width: 6.14
+    height: 14
+    depth: 4
+    inner: 0.34
+    strength: 0.45
+    protrude: 0.23
+    sector: [-123.99, -29.64]
   - name: levator_nasi_R
     type: linear
-    attachment: {at: eye_R_inner, offset: [0.4, 0.8, 0.4]}
-    insertion: {at: nostril_R, offset: [0, -0.2, 0.2]}
-    angle: 30
-    strength: 0.16
+    attachment: {at: eye_R_inner, offset: [-0.03, 4.27, 3.17]}
+    insertion: {at: nostril_R, offset: [-2.34, 0.46, -0.24]}
+    angle: 29.39
+    strength: 0.11
     slide: true
   - name: levator_nasi_L
     type: linear
-    attachment: {at: eye_L_inner, offset: [-0.4, 0.8, 0.4]}
-    insertion: {at: nostril_L, offset: [-0, -0.2, 0.2]}
-    angle: 30
-    strength: 0.16
+    attachment: {at: eye_L_inner, offset: [0.03, 4.27, 3.17]}
+    insertion: {at: nostril_L, offset: [2.34, 0.46, -0.24]}
+    angle: 29.39
+    strength: 0.11
     slide: true
   - name: levator_labii_R
     type: linear
-    attachment: {at: eye_R_center, offset: [1, -1.6, 1.2]}
-    insertion: {at: upper_lip_center, offset: [-1.1, 0, -0.2]}
-    angle: 28
-    strength: 0.14
+    attachment: {at: eye_R_center, offset: [0.01, 1.11, 2.25]}
+    insertion: {at: upper_lip_center, offset: [-2.64, 1.04, -1.56]}
+    angle: 31.87
+    strength: 0.11
     slide: true
   - name: levator_labii_L
     type: linear
-    attachment: {at: eye_L_center, offset: [-1, -1.6, 1.2]}
-    insertion: {at: upper_lip_center, offset: [1.1, 0, -0.2]}
-    angle: 28
-    strength: 0.14
+    attachment: {at: eye_L_center, offset: [-0.01, 1.11, 2.25]}
+    insertion: {at: upper_lip_center, offset: [2.64, 1.04, -1.56]}
+    angle: 31.87
+    strength: 0.11
     slide: true
   - name: zygomatic_minor_R
     type: linear
@@ -133,66 +186,66 @@ muscles:
     slide: true
   - name: zygomatic_major_R
     type: linear
-    attachment: {at: zygomatic_origin_R, offset: [0, 0.3, -0.8]}
-    insertion: lip_corner_R
-    angle: 32
-    strength: 0.32
+    attachment: {at: zygomatic_origin_R, offset: [-1.86, 2.19, -3.25]}
+    insertion: {at: lip_corner_R, offset: [-0.71, 0.49, -1.39]}
+    angle: 26.1
+    strength: 0.19
   - name: zygomatic_major_L
     type: linear
-    attachment: {at: zygomatic_origin_L, offset: [-0, 0.3, -0.8]}
-    insertion: lip_corner_L
-    angle: 32
-    strength: 0.32
+    attachment: {at: zygomatic_origin_L, offset: [1.86, 2.19, -3.25]}
+    insertion: {at: lip_corner_L, offset: [0.71, 0.49, -1.39]}
+    angle: 26.1
+    strength: 0.19
   - name: buccinator_R
     type: linear
-    attachment: {at: lip_corner_R, offset: [-2.4, 0.6, -3]}
-    insertion: lip_corner_R
-    angle: 35
-    strength: 0.22
+    attachment: {at: lip_corner_R, offset: [-0.81, 2.04, -3.48]}
+    insertion: {at: lip_corner_R, offset: [-0.04, -0.62, -0.18]}
+    angle: 24.97
+    strength: 0.19
   - name: buccinator_L
     type: linear
-    attachment: {at: lip_corner_L, offset: [2.4, 0.6, -3]}
-    insertion: lip_corner_L
-    angle: 35
-    strength: 0.22
+    attachment: {at: lip_corner_L, offset: [0.81, 2.04, -3.48]}
+    insertion: {at: lip_corner_L, offset: [0.04, -0.62, -0.18]}
+    angle: 24.97
+    strength: 0.19
   - name: risorius_R
     type: linear
-    attachment: {at: lip_corner_R, offset: [-4, -1.5, -2.5]}
-    insertion: lip_corner_R
-    angle: 35
-    strength: 0.2
+    attachment: {at: lip_corner_R, offset: [-5.2, -1.39, -4.49]}
+    insertion: {at: lip_corner_R, offset: [-0.3, -0.17, -0.86]}
+    angle: 19.9
+    strength: 0.14
   - name: risorius_L
     type: linear
-    attachment: {at: lip_corner_L, offset: [4, -1.5, -2.5]}
-    insertion: lip_corner_L
-    angle: 35
-    strength: 0.2
+    attachment: {at: lip_corner_L, offset: [5.2, -1.39, -4.49]}
+    insertion: {at: lip_corner_L, offset: [0.3, -0.17, -0.86]}
+    angle: 19.9
+    strength: 0.14
   - name: depressor_anguli_R
     type: linear
-    attachment: {at: chin, offset: [-2.4, 0.2, -1.2]}
-    insertion: lip_corner_R
-    angle: 32
-    strength: 0.18
+    attachment: {at: chin, offset: [-5.3, -2.17, -2.24]}
+    insertion: {at: lip_corner_R, offset: [-0.59, -0, -0.25]}
+    angle: 16.27
+    strength: 0.07
     slide: true
   - name: depressor_anguli_L
     type: linear
-    attachment: {at: chin, offset: [2.4, 0.2, -1.2]}
-    insertion: lip_corner_L
-    angle: 32
-    strength: 0.18
+    attachment: {at: chin, offset: [5.3, -2.17, -2.24]}
+    insertion: {at: lip_corner_L, offset: [0.59, -0, -0.25]}
+    angle: 16.27
+    strength: 0.07
     slide: true
   - name: depressor_labii_R
     type: linear
-    attachment: {at: chin, offset: [-1.3, -0.3, -0.6]}
-    insertion: {at: lower_lip_center, offset: [-0.9, 0, -0.1]}
-    angle: 30
+    attachment: {at: chin, offset: [-1.22, -0.94, -2.4]}
+    insertion: {at: lower_lip_center, offset: [-1.68, -2.65, 0.59]}
+    angle: 54.76
     strength: 0.16
     slide: true
   - name: depressor_labii_L
     type: linear
-    attachment: {at: chin, offset: [1.3, -0.3, -0.6]}
-    insertion: {at: lower_lip_center, offset: [0.9, 0, -0.1]}
-    angle: 30
+    attachment: {at: chin, offset: [1.22, -0.94, -2.4]}
+    insertion: {at: lower_lip_center, offset: [1.68, -2.65, 0.59]}
+    angle: 54.76
     strength: 0.16
     slide: true
   - name: lid_upper_R
@@ -201,7 +254,11 @@ muscles:
     lid: lid_R_upper
     closed_at: {at: lid_R_lower, offset: [0, 0.1, 0]}
     radius: eye_radius
-    range: [-0.4, 1]
+    range: [-0.6, 1]
+    margin: 32.25
+    hold: 10.91
+    reach: 17.16
+    shell: 1.39
     objects: [M_Face, M_EyeLashes]
   - name: lid_upper_L
     type: eyelid
@@ -209,7 +266,11 @@ muscles:
     lid: lid_L_upper
     closed_at: {at: lid_L_lower, offset: [-0, 0.1, 0]}
     radius: eye_radius
-    range: [-0.4, 1]
+    range: [-0.6, 1]
+    margin: 32.25
+    hold: 10.91
+    reach: 17.16
+    shell: 1.39
     objects: [M_Face, M_EyeLashes]
   - name: lid_lower_R
     type: eyelid
@@ -217,9 +278,11 @@ muscles:
     lid: lid_R_lower
     closed_at: {at: lid_R_upper, offset: [0, -0.1, 0]}
     radius: eye_radius
-    overshoot: 0.45
-    hold: 8
-    reach: 35
+    overshoot: 0.7
+    margin: 12.05
+    hold: 0
+    reach: 68.92
+    shell: 2.24
     objects: [M_Face, M_EyeLashes]
   - name: lid_lower_L
     type: eyelid
@@ -227,9 +290,11 @@ muscles:
     lid: lid_L_lower
     closed_at: {at: lid_L_upper, offset: [-0, -0.1, 0]}
     radius: eye_radius
-    overshoot: 0.45
-    hold: 8
-    reach: 35
+    overshoot: 0.7
+    margin: 12.05
+    hold: 0
+    reach: 68.92
+    shell: 2.24
     objects: [M_Face, M_EyeLashes]
   - name: procerus
     type: linear
@@ -240,10 +305,10 @@ muscles:
     slide: true
   - name: mentalis
     type: linear
-    attachment: {at: lower_lip_center, offset: [0, -0.6, 0.4]}
-    insertion: {at: chin, offset: [0, 0.4, 0]}
-    angle: 45
-    strength: 0.3
+    attachment: {at: lower_lip_center, offset: [0.11, 7.95, 5.25]}
+    insertion: {at: chin, offset: [0.14, 0.47, 9.69]}
+    angle: 65.13
+    strength: 0.22
     slide: true
   - name: orbicularis_oris
     type: sphincter
@@ -257,12 +322,12 @@ muscles:
   - name: lips_pucker
     type: sphincter
     center: mouth_center
-    width: 7.5
-    height: 5.5
+    width: 12
+    height: 5.07
     depth: 3
-    inner: 0.45
-    strength: 0.3
-    protrude: 1
+    inner: -0
+    strength: 0.15
+    protrude: 1.79
   - name: jaw
     type: jaw
     pivot: jaw_hinge

@@ -1,0 +1,98 @@
+"""``mimika export``: the scene as glTF (morph targets, weight sets, animation) or one face as OBJ + MTL."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from engine.errors import UsageError, did_you_mean
+from engine.expressions import parse_assignments
+
+SUFFIXES = (".glb", ".obj")
+
+
+def add_parser(sub: argparse._SubParsersAction, parents: list[argparse.ArgumentParser], default_scene: str) -> None:
+    export = sub.add_parser("export", parents=parents, help="write the scene as .glb (morph targets) or a face as .obj",
+                            description="Binary glTF with one morph target per zone/muscle (docs/export.md), or the "
+                                        "deformed mesh as OBJ + MTL + textures.")
+    export.add_argument("scene", nargs="?", default=default_scene, help="scene YAML (default: bundled head)")
+    export.add_argument("--out", required=True, help="output .glb or .obj")
+    export.add_argument("--expression", help="expression to apply (OBJ: the written face; glTF: default weights)")
+    export.add_argument("--au", action="append", default=[], metavar="TERM[=I]",
+                        help="action unit, expression or muscle at intensity I (default 1); repeatable")
+    export.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                        help="contraction of a zone or muscle, after --expression/--au (repeatable)")
+    export.add_argument("--animate", metavar="FILE.yaml", help="glTF only: key-frame timeline as morph animation")
+    export.set_defaults(func=cmd_export)
+
+
+def face_values(scene, expression: str | None, aus: list[str], sets: list[str]) -> dict[str, float] | None:
+    """Deformer name → contraction from the command line (None when no option names a face)."""
+    from game.cli import parse_assignment
+
+    if expression is None and not aus and not sets:
+        return None
+    spec = scene.spec
+    facs = spec.facs
+    values: dict[str, float] = {}
+    if expression is not None:
+        if expression not in facs.expressions:
+            known = ", ".join(facs.expressions) or "none (the scene names no 'expressions')"
+            raise UsageError(f"unknown expression '{expression}'{did_you_mean(expression, facs.expressions)}; "
+                             f"known: {known}", "--expression")
+        values = facs.resolve({f"expression {expression}": 1.0})
+    terms = dict(parse_assignments(text, "--au") for text in aus)
+    for name, value in facs.resolve(terms).items():
+        values[name] = values.get(name, 0.0) + value
+    for text in sets:
+        name, value = parse_assignment(text, "--set")
+        d = spec.deformer(name)
+        if d is None:
+            names = [x.name for x in spec.deformers]
+            raise UsageError(f"the scene has no zone or muscle named '{name}'{did_you_mean(name, names)}", "--set")
+        if not d.range[0] <= value <= d.range[1]:
+            raise UsageError(f"{value:g} is outside the range [{d.range[0]:g}, {d.range[1]:g}] of '{name}'", "--set")
+        values[name] = value
+    return values
+
+
+def cmd_export(args: argparse.Namespace) -> int:
+    from game.cli import check_output
+
+    out = Path(args.out)
+    check_output(out, "--out", SUFFIXES)
+    if args.animate is not None and out.suffix.lower() != ".glb":
+        raise UsageError("key-frame animation needs a .glb output (OBJ holds one face)", "--animate")
+    if args.animate is not None and not Path(args.animate).is_file():
+        raise UsageError(f"file '{args.animate}' not found", "--animate")
+
+    from engine.scene import load_scene
+    from engine.yamlio import atomic_write_bytes
+
+    scene = load_scene(args.scene)
+    for warning in scene.warnings:
+        print(f"mimika: warning: {warning}", file=sys.stderr)
+    values = face_values(scene, args.expression, args.au, args.set)
+    try:
+        if out.suffix.lower() == ".glb":
+            from engine.animation import Timeline
+            from engine.export.head_gltf import export_glb
+
+            timeline = Timeline.load(args.animate, scene.spec.facs) if args.animate else None
+            data = export_glb(scene, timeline, values)
+            atomic_write_bytes(out, data)
+            print(f"wrote {out} ({len(data) / 1e6:.1f} MB, {len(scene.spec.deformers)} zones/muscles)")
+        else:
+            from engine.evaluate import evaluate
+            from engine.export.head_gltf import contractions_for
+            from engine.export.morph import scene_influence
+            from engine.export.obj import write_obj
+
+            c = contractions_for(scene.spec, values or {d.name: d.value for d in scene.spec.deformers})
+            positions, normals = evaluate(scene.mesh.rest, scene.mesh.normals, scene_influence(scene), c)
+            files = write_obj(scene, positions, normals, out)
+            print(f"wrote {', '.join(str(f) for f in files)}")
+    except OSError as exc:
+        raise UsageError(f"cannot write '{out}': {exc.strerror or exc}", "--out") from None
+    return 0

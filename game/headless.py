@@ -1,0 +1,78 @@
+"""One headless GL context, app and framebuffer that render many faces: animations, turntables, dataset workers.
+
+``engine.runtime.render_offscreen`` makes a framebuffer per call; rendering thousands of frames, this keeps one
+and only changes contractions and the camera between frames (the influence is uploaded once).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+import numpy as np
+
+from engine.scene import Scene
+
+
+class HeadlessRenderer:
+    """Owns a hidden EGL context: create it in the process (or Ray actor) that renders, never before a fork."""
+
+    def __init__(self, scene: Scene, width: int, height: int, samples: int = 4, mode: str = "textured") -> None:
+        from engine.gl.context import use_headless
+
+        use_headless(True)
+        from engine.components import RenderSettings, Viewport
+        from engine.gl.context import create_window
+        from engine.gl.framebuffer import Offscreen
+        from engine.gl.systems import add_gl_systems
+        from engine.runtime import make_app
+        from engine.world import camera
+
+        self.scene = scene
+        self.window = create_window(16, 16, visible=False, samples=0)
+        self.app = make_app(scene)
+        add_gl_systems(self.app)
+        self.app.insert(Viewport(width, height))
+        self.settings = self.app.get(RenderSettings)
+        self.settings.mode = mode
+        self.target = Offscreen(width, height, samples=samples)
+        self.camera = camera()
+        self.home = (self.camera.yaw, self.camera.pitch, self.camera.distance)
+        self.default_background = self.settings.background
+
+    def set_face(self, values: Mapping[str, float]) -> None:
+        """Contractions from neutral (deformers not named go to 0); each is clamped to its range."""
+        from engine import world
+
+        self.app.activate()
+        world.reset()
+        for name, value in values.items():
+            world.set_contraction(name, value)
+
+    def set_view(self, yaw: float | None = None, pitch: float | None = None, distance: float | None = None,
+                 background: tuple[float, float, float] | None = None) -> None:
+        """Camera relative to the scene's own view: yaw/pitch in degrees added to it, distance as a factor."""
+        y0, p0, d0 = self.home
+        self.camera.yaw = y0 + (yaw or 0.0)
+        self.camera.pitch = max(-89.0, min(89.0, p0 + (pitch or 0.0)))
+        self.camera.distance = d0 * (distance if distance is not None else 1.0)
+        self.settings.background = background if background is not None else self.default_background
+
+    def render(self) -> np.ndarray:
+        """RGBA (H, W, 4) uint8 of the current face and view."""
+        from pyglet import gl
+
+        self.target.bind()
+        self.app.step(1 / 60)
+        gl.glFinish()
+        return self.target.read()
+
+    def close(self) -> None:
+        self.target.delete()
+        self.app.stop()
+        self.window.close()
+
+    def __enter__(self) -> HeadlessRenderer:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()

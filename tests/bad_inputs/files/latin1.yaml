@@ -1,0 +1,3 @@
+mesh:
+  obj: grid.obj
+  units: café

@@ -1,0 +1,2 @@
+mesh:
+  obj: !!python/name:os.system

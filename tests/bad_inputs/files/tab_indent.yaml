@@ -1,0 +1,2 @@
+mesh:
+	obj: grid.obj

@@ -1,0 +1,137 @@
+"""Plugin systems: ordering, trust, discovery through entry points, and fault isolation."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+import textwrap
+
+import pytest
+
+from engine.ecs import App, System, schedule
+from engine.plugins import add_plugins
+from engine.runtime import make_app
+from engine.scene import load_scene
+from engine.world import contraction
+from tests.conftest import ROOT
+from tests.helpers import GRID_SCENE, grid_scene
+
+
+class Named(System):
+    def __init__(self, name: str, before=(), after=(), plugin=False) -> None:
+        self.name, self.before, self.after, self.plugin = name, tuple(before), tuple(after), plugin
+
+
+def test_schedule_honours_before_and_after():
+    systems = [Named("input"), Named("selection", after=["input"]), Named("deformation", after=["selection"]),
+               Named("render", after=["deformation"]), Named("late", after=["render"]),
+               Named("early", before=["input"]), Named("mid", plugin=True)]
+    order = [s.name for s in schedule(systems)]
+    assert order.index("early") < order.index("input") < order.index("mid") < order.index("selection")
+    assert order[-1] == "late"
+
+
+def test_schedule_rejects_cycles_and_unknown_names():
+    with pytest.raises(ValueError, match="circular"):
+        schedule([Named("a", after=["b"]), Named("b", after=["a"])])
+    with pytest.raises(ValueError, match="unknown system 'zzz'"):
+        schedule([Named("a", before=["zzz"])])
+
+
+@pytest.fixture
+def grid_app(tmp_path):
+    scene = load_scene(grid_scene(tmp_path, GRID_SCENE + "systems: ['tests.plugin_samples:SineBrows']\n"))
+    app = make_app(scene)
+    yield app, scene
+    app.stop()
+
+
+def test_scene_systems_do_not_run_untrusted(grid_app, monkeypatch, tmp_path):
+    monkeypatch.setenv("XDG_CONFIG_HOME", str(tmp_path / "config"))
+    app, scene = grid_app
+    report = add_plugins(app, scene.spec.path, scene.spec.systems, trust=False, entry_points=False)
+    assert report.loaded == [] and "--trust" in report.skipped[0] and "trusted.yaml" in report.skipped[0]
+    assert any("was not run" in m for m in app.messages)
+
+
+def test_allow_list_trusts_a_scene(grid_app, monkeypatch, tmp_path):
+    app, scene = grid_app
+    config = tmp_path / "config" / "mimika"
+    config.mkdir(parents=True)
+    (config / "trusted.yaml").write_text(f"trusted:\n  - {scene.spec.path.resolve()}\n")
+    monkeypatch.setenv("XDG_CONFIG_HOME", str(tmp_path / "config"))
+    report = add_plugins(app, scene.spec.path, scene.spec.systems, trust=False, entry_points=False)
+    assert report.loaded == ["sine_brows"]
+
+
+def test_trusted_plugin_drives_a_zone(grid_app):
+    app, scene = grid_app
+    add_plugins(app, scene.spec.path, scene.spec.systems, trust=True, entry_points=False)
+    for _ in range(30):  # half a second at 60 fps: sin(π/2) peak
+        app.step(1 / 60)
+    assert contraction("rect").value == pytest.approx(0.4, abs=0.01)
+
+
+@pytest.mark.parametrize(("reference", "name"), [("tests.plugin_samples:Crashes", "crashes"),
+                                                 ("tests.plugin_samples:CrashesOnStart", "crashes_on_start")])
+def test_a_crashing_plugin_is_disabled_not_fatal(grid_app, reference, name):
+    app, scene = grid_app
+    add_plugins(app, scene.spec.path, [reference, "tests.plugin_samples:SineBrows"], trust=True,
+                entry_points=False)
+    for _ in range(30):
+        app.step(1 / 60)
+    assert list(app.disabled) == [name]
+    assert any("disabled" in m and "raised" in m for m in app.messages)
+    assert contraction("rect").value == pytest.approx(0.4, abs=0.01)  # the other plugin kept running
+
+
+@pytest.mark.parametrize(("reference", "fragment"), [
+    ("tests.plugin_samples:BadOrder", "unknown system 'no_such_system'"),
+    ("tests.plugin_samples:not_a_system", "not an engine.ecs.System"),
+    ("tests.no_such_module:X", "No module named"),
+])
+def test_broken_plugins_are_reported_and_left_out(grid_app, reference, fragment):
+    app, scene = grid_app
+    report = add_plugins(app, scene.spec.path, [reference], trust=True, entry_points=False)
+    assert report.loaded == [] and fragment in report.failed[0]
+    app.step(1 / 60)
+
+
+def _fake_distribution(folder, entry: str) -> None:
+    info = folder / "mimika_test_plugin-1.0.dist-info"
+    info.mkdir(parents=True)
+    (info / "METADATA").write_text("Metadata-Version: 2.1\nName: mimika-test-plugin\nVersion: 1.0\n")
+    (info / "entry_points.txt").write_text(f"[mimika.systems]\nsine = {entry}\n")
+
+
+def test_entry_point_plugins_run_in_render(tmp_path):
+    """Discovery through the 'mimika.systems' entry point group, and plugins running under `mimika render`."""
+    site = tmp_path / "site"
+    _fake_distribution(site, "tests.plugin_samples:Crashes")
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), str(site)])}
+    scene = grid_scene(tmp_path)
+    result = subprocess.run([sys.executable, "-m", "game", "render", str(scene), "--out", str(tmp_path / "a.png"),
+                             "--size", "64x64", "--frames", "3"], capture_output=True, text=True, env=env,
+                            cwd=ROOT, timeout=120)
+    assert result.returncode == 0, result.stderr
+    assert "plugin system 'crashes' disabled" in result.stderr
+    result = subprocess.run([sys.executable, "-m", "game", "render", str(scene), "--out", str(tmp_path / "b.png"),
+                             "--size", "64x64", "--no-plugins"], capture_output=True, text=True, env=env,
+                            cwd=ROOT, timeout=120)
+    assert result.returncode == 0 and "crashes" not in result.stderr
+
+
+def test_app_without_plugins_still_steps():
+    app = App()
+    app.add_system(Named("only"))
+    app.step(0.1)
+    assert app.order()[0].name == "only"
+    app.stop()
+
+
+def test_docs_tutorial_plugin_is_about_30_lines():
+    source = textwrap.dedent((ROOT / "tests" / "plugin_samples.py").read_text())
+    start = source.index("class SineBrows")
+    end = source.index("class Crashes")
+    assert len(source[start:end].strip().splitlines()) <= 30
