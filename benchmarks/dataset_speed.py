@@ -35,12 +35,15 @@ def main(argv: list[str] | None = None) -> int:
     cases = [("local, 1 worker", ["--workers", "1"]), ("local, 2 workers", ["--workers", "2"])]
     if importlib.util.find_spec("ray") is not None:
         cases.append(("Ray (local, 2 CPUs), 2 actors", ["--backend", "ray", "--workers", "2"]))
-    print(f"{args.count} images of {args.size}, {os.cpu_count()} CPUs")
+    # Other processes may share the cores: the load average says how much they competed.
+    print(f"{args.count} images of {args.size}, {os.cpu_count()} CPUs, load average before "
+          f"{' / '.join(f'{x:.1f}' for x in os.getloadavg())}")
     print("| backend | wall (s) | images/s |\n|---|---:|---:|")
     with tempfile.TemporaryDirectory() as tmp:
         for i, (label, extra) in enumerate(cases):
             seconds = run(Path(tmp) / f"ds{i}", args.count, args.size, extra)
             print(f"| {label} | {seconds:.1f} | {args.count / seconds:.1f} |", flush=True)
+    print(f"load average after {' / '.join(f'{x:.1f}' for x in os.getloadavg())}")
     return 0
 
 

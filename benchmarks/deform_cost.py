@@ -112,7 +112,8 @@ def run(quick: bool) -> Section:
     table = Table(["positions", "muscles", "influence entries", "GPU path API-only CPU ms", "baseline API-only CPU ms",
                    "CPU gain", "GPU path submit ms (llvmpipe)", "baseline submit ms (llvmpipe)",
                    "GPU path frame ms", "baseline frame ms", "frame gain"],
-                  rows, f"median (IQR) over {frames} frames (10 at 1M), {WIDTH}×{HEIGHT}, every contraction new each frame")
+                  rows, f"median (IQR) over {frames} frames (10 at 1M), {WIDTH}×{HEIGHT}, "
+                        "every contraction new each frame")
     section = Section(
         "1. Per-frame cost of changing every contraction",
         __doc__.split("\n", 2)[2].strip(),

@@ -44,6 +44,13 @@ def linear_delta(points: np.ndarray, attachment: np.ndarray, insertion: np.ndarr
     return -strength * k[:, None] * (points - attachment)
 
 
+def bulge_delta(points: np.ndarray, normals: np.ndarray, attachment: np.ndarray, insertion: np.ndarray,
+                angle_deg: float, falloff_start: float, falloff_end: float, bulge: float) -> np.ndarray:
+    """The belly thickening as it shortens: δV = bulge · δA · δR · N(V), along the vertex normal (mesh units)."""
+    k = waters_weights(points, attachment, insertion, angle_deg, falloff_start, falloff_end)
+    return bulge * k[:, None] * normals
+
+
 def sheet_delta(points: np.ndarray, attachments: np.ndarray, insertions: np.ndarray, angle_deg: float,
                 falloff: tuple[float, float], strength: float = 1.0) -> np.ndarray:
     """A sheet of parallel fibres, fibre i from attachments[i] to insertions[i], each a linear muscle.
@@ -83,19 +90,23 @@ def sector_weight(coords: np.ndarray, center: np.ndarray, sector: tuple[float, f
 
 
 def sphincter_delta(coords: np.ndarray, center: np.ndarray, radii: tuple[float, float], inner: float,
-                    strength: float, protrude: float, sector: tuple[float, float] | None = None) -> np.ndarray:
+                    strength: float, protrude: float, sector: tuple[float, float] | None = None,
+                    squeeze: tuple[float, float] = (1.0, 1.0), smooth: bool = False) -> np.ndarray:
     """Squeeze toward the centre inside an ellipse of the front plane (frame coordinates in and out).
 
     e = √((x/a)² + (y/b)²) is the elliptical distance; weight 1 for e ≤ ``inner`` (lips, lid margin move
-    as a whole), cos(u·π/2) with u = (e − inner)/(1 − inner) out to the rim, 0 beyond. The squeeze is in the
-    front plane: δ = −strength · w · (x, y, 0); ``protrude`` adds w · protrude along the front axis (a pucker).
+    as a whole), cos(u·π/2) with u = (e − inner)/(1 − inner) out to the rim, 0 beyond — or, with ``smooth``,
+    (1 + cos(u·π))/2, which also meets 0 with zero slope, so the rim leaves no crease. The squeeze is in the
+    front plane: δ = −strength · w · (sx·x, sy·y, 0) with ``squeeze`` = (sx, sy) (an arc of fibres below the
+    eye mostly rises as it shortens: sx < 1); ``protrude`` adds w · protrude along the front axis (a pucker).
     """
     rel = coords - center
     e = np.sqrt((rel[:, 0] / radii[0]) ** 2 + (rel[:, 1] / radii[1]) ** 2)
     u = np.clip((e - inner) / max(1.0 - inner, 1e-12), 0.0, 1.0)
-    w = np.where(e < 1.0, np.cos(u * np.pi / 2.0), 0.0) * sector_weight(coords, center, sector)
+    profile = 0.5 * (1.0 + np.cos(u * np.pi)) if smooth else np.cos(u * np.pi / 2.0)
+    w = np.where(e < 1.0, profile, 0.0) * sector_weight(coords, center, sector)
     delta = np.zeros_like(coords)
-    delta[:, :2] = -strength * w[:, None] * rel[:, :2]
+    delta[:, :2] = -strength * w[:, None] * rel[:, :2] * np.asarray(squeeze, dtype=np.float64)
     delta[:, 2] = protrude * w
     return delta
 
@@ -113,9 +124,12 @@ SLIDE = Field("bool", "keep the skin on the surface: remove the pull's component
               default=False)
 
 
-def _basis(params: dict[str, Any], ctx: BuildContext, index: np.ndarray, delta: np.ndarray) -> Basis:
+def _basis(params: dict[str, Any], ctx: BuildContext, index: np.ndarray, delta: np.ndarray,
+           extra: np.ndarray | None = None) -> Basis:
     if params.get("slide"):
         delta = slide(delta, ctx.mesh.normals[index])
+    if extra is not None:  # added after sliding (a bulge is along the normal on purpose)
+        delta = delta + extra
     basis = Basis.linear(index, delta, ADD)
     if basis.count == 0:
         raise ctx.fail("the muscle moves no vertex of the mesh (check its points, angle, falloff and 'objects')",
@@ -139,8 +153,12 @@ def _linear(params: dict[str, Any], ctx: BuildContext) -> Basis:
         raise ctx.fail("attachment and insertion coincide", params["__lines__"].get("insertion", params["__line__"]))
     rs, rf = _falloff(params, ctx, length)
     index = ctx.candidates(params["objects"])
-    delta = linear_delta(ctx.mesh.rest[index], a, i, params["angle"], rs, rf, params["strength"])
-    return _basis(params, ctx, index, delta)
+    points = ctx.mesh.rest[index]
+    delta = linear_delta(points, a, i, params["angle"], rs, rf, params["strength"])
+    extra = None
+    if params.get("bulge"):
+        extra = bulge_delta(points, ctx.mesh.normals[index], a, i, params["angle"], rs, rf, params["bulge"])
+    return _basis(params, ctx, index, delta, extra)
 
 
 def _sheet(params: dict[str, Any], ctx: BuildContext) -> Basis:
@@ -172,7 +190,8 @@ def _sphincter(params: dict[str, Any], ctx: BuildContext) -> Basis:
     index, coords, dz = index[near], coords[near], dz[near]
     t = np.clip((dz - 0.6 * params["depth"]) / (0.4 * params["depth"]), 0.0, 1.0)
     delta = sphincter_delta(coords, center, radii, params["inner"], params["strength"], params["protrude"],
-                            params["sector"]) * (1.0 - t * t * (3.0 - 2.0 * t))[:, None]
+                            params["sector"], (params["sideways"], 1.0),
+                            params.get("profile") == "smooth") * (1.0 - t * t * (3.0 - 2.0 * t))[:, None]
     return _basis(params, ctx, index, ctx.from_frame(delta))
 
 
@@ -184,6 +203,8 @@ CONE = {
     "objects": OBJECTS,
 }
 
+BULGE = Field("float", "push along the skin normal at full weight, mesh units (the belly thickening)", default=0.0)
+
 register(DeformerType(
     "linear", "muscles",
     {"attachment": Field("point", "A: the bone end the skin is pulled toward", required=True),
@@ -191,6 +212,7 @@ register(DeformerType(
      "falloff_start": Field("float", "Rs: distance from A of full effect (default |AI|)", extra={"positive": True}),
      "falloff_end": Field("float", "Rf: distance from A where the effect ends (default 1.5·Rs)",
                           extra={"positive": True}),
+     "bulge": BULGE,
      **CONE},
     _linear,
     "Waters linear muscle (eq. 1.8–1.10): vertices in the cone move toward the attachment.",
@@ -224,6 +246,11 @@ register(DeformerType(
                     extra={"min": 0.0, "max": 0.99}),
      "strength": Field("float", "fraction of the way to the centre at weight 1", default=0.3),
      "protrude": Field("float", "forward push at weight 1, mesh units (a pucker)", default=0.0),
+     "sideways": Field("float", "the sideways squeeze relative to the vertical one (0.2: the skin below the "
+                       "centre mostly rises)", default=1.0, extra={"min": 0.0}),
+     "profile": Field("str", "weight from 'inner' to the rim: 'cos' (thesis-like, meets 0 at a slope) or "
+                      "'smooth' (meets 0 flat: no crease at the rim)", default="cos",
+                      extra={"choices": ("cos", "smooth")}),
      "sector": Field("range", "only this angular part of the ring: [from, to] degrees counter-clockwise from "
                      "the right axis seen from the front, e.g. [180, 360] for the lower half"),
      "slide": SLIDE,

@@ -268,6 +268,10 @@ def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     if not argv or argv[0].startswith("-") and argv[0] not in ("-h", "--help"):
         argv = ["edit", *argv]
+    if argv[0] == "head":  # argparse's REMAINDER drops a leading option (`head --check`): hand over directly
+        import game.head
+
+        return game.head.main(argv[1:])
     parser = build_parser()
     args = parser.parse_args(argv)
     if args.command is None:

@@ -80,10 +80,14 @@ class Editor:
             self._screenshot()
         gl.glViewport(0, 0, self.viewport.width, self.viewport.height)
         gl.glDisable(gl.GL_DEPTH_TEST)
+        from game.hud import hud_lines
+
         items = [(d.spec, contraction(d.spec.name).value) for d in deformers()]
         status = self.app.try_get(ReloadStatus)
-        self.hud.update(items, self.fps, self.settings, self.app.messages, status.error if status else None,
-                        self.plugin_keys)
+        if self.hud.visible:
+            self.hud.update(hud_lines(items, self.fps, self.settings, self.app.messages,
+                                      status.error if status else None, self.plugin_keys, self._presets(),
+                                      self.preset_intensity))
         self.hud.draw()
         self.frame += 1
         if self.quit_after and self.frame == self.quit_after:

@@ -7,7 +7,6 @@ import sys
 from pathlib import Path
 
 from engine.errors import UsageError, did_you_mean
-from engine.expressions import parse_assignments
 
 SUFFIXES = (".glb", ".obj")
 
@@ -18,33 +17,25 @@ def add_parser(sub: argparse._SubParsersAction, parents: list[argparse.ArgumentP
                                         "deformed mesh as OBJ + MTL + textures.")
     export.add_argument("scene", nargs="?", default=default_scene, help="scene YAML (default: bundled head)")
     export.add_argument("--out", required=True, help="output .glb or .obj")
-    export.add_argument("--expression", help="expression to apply (OBJ: the written face; glTF: default weights)")
-    export.add_argument("--au", action="append", default=[], metavar="TERM[=I]",
-                        help="action unit, expression or muscle at intensity I (default 1); repeatable")
+    export.add_argument("--expression", action="append", default=[], metavar="NAME[=I]",
+                        help="expression preset (OBJ: the face written; glTF: default weights); repeatable")
+    export.add_argument("--au", action="append", default=[], metavar="AU[=I]",
+                        help="a FACS action unit, e.g. AU12=0.8, AU12L for one side (repeatable)")
     export.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                         help="contraction of a zone or muscle, after --expression/--au (repeatable)")
     export.add_argument("--animate", metavar="FILE.yaml", help="glTF only: key-frame timeline as morph animation")
     export.set_defaults(func=cmd_export)
 
 
-def face_values(scene, expression: str | None, aus: list[str], sets: list[str]) -> dict[str, float] | None:
-    """Deformer name → contraction from the command line (None when no option names a face)."""
+def face_values(scene, expressions: list[str], aus: list[str], sets: list[str]) -> dict[str, float] | None:
+    """Deformer name → contraction from the command line, as ``mimika render`` reads them (None: no face given)."""
     from game.cli import parse_assignment
+    from game.faces import face_terms
 
-    if expression is None and not aus and not sets:
+    if not expressions and not aus and not sets:
         return None
     spec = scene.spec
-    facs = spec.facs
-    values: dict[str, float] = {}
-    if expression is not None:
-        if expression not in facs.expressions:
-            known = ", ".join(facs.expressions) or "none (the scene names no 'expressions')"
-            raise UsageError(f"unknown expression '{expression}'{did_you_mean(expression, facs.expressions)}; "
-                             f"known: {known}", "--expression")
-        values = facs.resolve({f"expression {expression}": 1.0})
-    terms = dict(parse_assignments(text, "--au") for text in aus)
-    for name, value in facs.resolve(terms).items():
-        values[name] = values.get(name, 0.0) + value
+    values = spec.facs.resolve(face_terms(expressions, aus, spec.facs))
     for text in sets:
         name, value = parse_assignment(text, "--set")
         d = spec.deformer(name)

@@ -1,4 +1,5 @@
-"""The heads-up display: each zone's value with its keys, the editor keys, frame rate and messages."""
+"""The heads-up display: the keyed zones/muscles with their values, whatever else is moving, the presets, the
+editor keys, frame rate and messages — short enough not to cover the face."""
 
 from __future__ import annotations
 
@@ -8,18 +9,60 @@ import pyglet
 
 from engine.components import RenderSettings
 from engine.scene import DeformerSpec
-from game.keymap import BUILTIN_KEYS
+
+MAX_UNKEYED = 8  # muscles without keys are listed only while they move, at most this many
+HELP = [
+    "X reset  P screenshot  C/V/B wire/textured/clay",
+    "N/M zones on/off  L vertices of the zone in use",
+    "1-9 presets (0 neutral, -/= intensity)  F5 save face",
+    "H hide help  Home camera  Esc quit",
+    "mouse: left rotate, right/wheel zoom, middle pan",
+]
 
 
 def bar(value: float, low: float, high: float, width: int = 10) -> str:
-    """A text gauge, centred on zero when the range spans it."""
+    """A text gauge of where the value sits in its range."""
     span = high - low
     filled = round((value - low) / span * width) if span > 0 else 0
     return "[" + "#" * filled + "." * (width - filled) + "]"
 
 
-def wrap(text: str, width: int = 86) -> list[str]:
+def wrap(text: str, width: int = 52) -> list[str]:
     return textwrap.wrap(text, width, subsequent_indent="  ") or [""]
+
+
+def hud_lines(deformers: list[tuple[DeformerSpec, float]], fps: float, settings: RenderSettings,
+              messages: list[str], error: str | None = None, plugin_keys: dict[str, str] | None = None,
+              presets: list[str] | None = None, intensity: float = 1.0) -> list[str]:
+    lines = [f"mimika  {fps:5.1f} fps  {settings.mode}  zones {'on' if settings.show_zones else 'off'}"]
+    if error:
+        lines += ["", "SCENE ERROR (running scene kept):", *wrap(error)]
+    lines.append("")
+    unkeyed = []
+    for spec, value in deformers:
+        if not (spec.increase or spec.decrease):
+            if abs(value) > 1e-6:
+                unkeyed.append((spec, value))
+            continue
+        keys = f"{spec.increase or '-'}/{spec.decrease or '-'}"
+        mark = "*" if spec.name == settings.highlight else " "
+        lines.append(f"{keys:<4}{mark}{spec.name[:16]:<16} {value:+.2f} {bar(value, *spec.range)}")
+    for spec, value in unkeyed[:MAX_UNKEYED]:
+        lines.append(f"     {spec.name[:16]:<16} {value:+.2f} {bar(value, *spec.range)}")
+    if len(unkeyed) > MAX_UNKEYED:
+        lines.append(f"     … {len(unkeyed) - MAX_UNKEYED} more moving")
+    if presets:
+        lines.append("")
+        listed = "  ".join(f"{i + 1} {name}" for i, name in enumerate(presets))
+        lines += wrap(f"presets ({intensity:.2f}): {listed}")
+    lines.append("")
+    lines += HELP
+    lines += [f"{key:<4} {action}"[:52] for key, action in (plugin_keys or {}).items()]
+    if messages:
+        lines.append("")
+    for message in messages[-3:]:
+        lines += wrap(f"! {message}")
+    return lines
 
 
 class Hud:
@@ -27,39 +70,22 @@ class Hud:
         self.window = window
         self.visible = True
         self.batch = pyglet.graphics.Batch()
-        self.background = pyglet.shapes.Rectangle(8, 8, 10, 10, color=(12, 14, 18, 170), batch=self.batch)
+        self.background = pyglet.shapes.Rectangle(8, 8, 10, 10, color=(12, 14, 18, 150), batch=self.batch)
         self.label = pyglet.text.Label("", font_name=("DejaVu Sans Mono", "Monospace", "Courier New"),
-                                       font_size=10, multiline=True, width=520, x=16, y=0,
+                                       font_size=9, multiline=True, width=400, x=16, y=0,
                                        anchor_y="top", color=(235, 235, 235, 255), batch=self.batch)
         self._text = ""
 
-    def update(self, deformers: list[tuple[DeformerSpec, float]], fps: float, settings: RenderSettings,
-               messages: list[str], error: str | None = None, plugin_keys: dict[str, str] | None = None) -> None:
-        lines = [f"mimika  {fps:5.1f} fps  mode {settings.mode}  zones {'on' if settings.show_zones else 'off'}"]
-        if error:
-            lines += ["", "SCENE ERROR (the running scene is kept until the file is fixed):", *wrap(error)]
-        lines.append("")
-        for spec, value in deformers:
-            keys = f"{spec.increase or '-'}/{spec.decrease or '-'}"
-            mark = "*" if spec.name == settings.highlight else " "
-            lines.append(f"{keys:<5}{mark}{spec.name:<18} {value:+.2f} {bar(value, *spec.range)}")
-        lines.append("")
-        lines += [f"{key:<5} {action}" for key, action in BUILTIN_KEYS.items()]
-        lines += [f"{key:<5} {action}" for key, action in (plugin_keys or {}).items()]
-        lines.append("Esc   quit   mouse: left rotate, right/wheel zoom, middle pan")
-        if messages:
-            lines.append("")
-        for message in messages[-4:]:
-            lines += wrap(f"! {message}")
+    def update(self, lines: list[str]) -> None:
         text = "\n".join(lines)
-        if text != self._text:
+        if text != self._text:  # relayout only when something changed
             self._text = text
             self.label.text = text
         height = self.window.height
-        self.label.y = height - 16
-        self.background.x, self.background.y = 8, height - 24 - self.label.content_height
-        self.background.width = min(self.label.content_width + 20, self.window.width - 16)
-        self.background.height = self.label.content_height + 16
+        self.label.y = height - 14
+        self.background.x, self.background.y = 8, height - 20 - self.label.content_height
+        self.background.width = min(self.label.content_width + 18, self.window.width - 16)
+        self.background.height = self.label.content_height + 12
 
     def draw(self) -> None:
         if self.visible:

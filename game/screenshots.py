@@ -12,6 +12,8 @@ from pathlib import Path
 import numpy as np
 from PIL import Image
 
+from engine.yamlio import default_file_mode
+
 
 def encode(pixels: np.ndarray, suffix: str) -> bytes:
     """RGB(A) pixels → PNG or JPEG bytes (JPEG has no alpha, so it is dropped first)."""
@@ -33,6 +35,7 @@ def write_new(folder: Path, stem: str, suffix: str, data: bytes) -> Path:
     folder.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=".shot-", suffix=".tmp", dir=folder)
     try:
+        os.fchmod(fd, default_file_mode())  # mkstemp makes 0600; a screenshot should get the usual permissions
         with os.fdopen(fd, "wb") as handle:
             handle.write(data)
             handle.flush()

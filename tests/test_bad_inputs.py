@@ -25,6 +25,14 @@ CASES: list[dict[str, Any]] = MANIFEST["cases"]
 IDS = [case["id"] for case in CASES]
 
 
+@pytest.fixture(autouse=True)
+def keep_session_context(gl_window):
+    """In-process renders open and close their own window, which leaves no GL context current; later tests
+    share the session's hidden window, so make it current again."""
+    yield
+    gl_window.switch_to()
+
+
 def scene_text(case: dict[str, Any]) -> str:
     scene = case.get("scene")
     if scene is None:

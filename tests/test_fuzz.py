@@ -15,7 +15,7 @@ from typing import Any
 import numpy as np
 import pytest
 import yaml
-from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import HealthCheck, assume, event, given, settings
 from hypothesis import strategies as st
 
 from engine.deformers import REGISTRY
@@ -32,6 +32,7 @@ settings.register_profile("ci", max_examples=60, deadline=None, derandomize=True
 settings.register_profile("long", max_examples=3000, deadline=None,
                           suppress_health_check=[HealthCheck.too_slow])
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
+SCALE = 25 if os.environ.get("HYPOTHESIS_PROFILE") == "long" else 1  # for tests that set their own count
 
 # One folder for every example (function-scoped fixtures do not mix with @given); the grid is 11x11 so a
 # build takes milliseconds.
@@ -57,8 +58,10 @@ def load_or_error(text: str | bytes, name: str = "scene.yaml") -> Scene | None:
         scene = load_scene(path, {"X": "the editor (reset)"})
     except MimikaError as exc:
         assert str(exc) and "Traceback" not in str(exc)
+        event(f"{name}: error")  # --hypothesis-show-statistics shows how many examples were valid
         return None
     check_scene(scene)
+    event(f"{name}: valid")
     return scene
 
 
@@ -158,9 +161,13 @@ def test_corrupted_scene_text_loads_or_fails_cleanly(data):
 
 # --- OBJ text ---------------------------------------------------------------------------------------------
 
-coordinate = st.one_of(st.floats(-1, 1).map(lambda v: f"{v:.3f}"),
+# Mostly well-formed values (so many files get past the reader and deform), some broken ones.
+good_coordinate = st.floats(-1, 1).map(lambda v: f"{v:.3f}")
+coordinate = st.one_of(good_coordinate, good_coordinate, good_coordinate,
                        st.sampled_from(["0", "1", "-1", "nan", "inf", "1e300", "x", "", "1e-300", "0.5/2"]))
-index = st.one_of(st.integers(-6, 12).map(str), st.sampled_from(["1/1", "2/2/2", "3//1", "1/9", "/", "a", "1/"]))
+good_index = st.integers(1, 6).map(str)
+index = st.one_of(good_index, good_index, good_index, st.integers(-6, 12).map(str),
+                  st.sampled_from(["1/1", "2/2/2", "3//1", "1/9", "/", "a", "1/"]))
 obj_line = st.one_of(
     st.tuples(st.just("v"), st.lists(coordinate, min_size=2, max_size=4)).map(lambda t: " ".join([t[0], *t[1]])),
     st.lists(coordinate, min_size=0, max_size=3).map(lambda c: " ".join(["vt", *c])),
@@ -179,6 +186,7 @@ def test_obj_text_loads_or_fails_cleanly(lines, start_valid, rng):
     try:
         obj = read_obj(FOLDER / "fuzz.obj")
     except MimikaError:
+        event("fuzz.obj: error")
         return
     assert np.all(np.isfinite(obj.positions)) and np.all(np.isfinite(obj.uvs))
     scene = load_or_error("mesh: {obj: fuzz.obj}\nzones:\n  - {name: z, shape: rectangle, depth_pad: 10,\n"
@@ -236,7 +244,7 @@ def test_zero_contraction_is_the_rest_pose_exactly(rig):
     assert np.allclose(nrm, scene.mesh.normals, atol=1e-12)
 
 
-@settings(max_examples=40)
+@settings(max_examples=40 * SCALE)
 @given(data=st.data())
 def test_any_contraction_in_range_is_finite(rig, data):
     scene, influence = rig
@@ -246,7 +254,7 @@ def test_any_contraction_in_range_is_finite(rig, data):
     assert np.allclose(np.linalg.norm(nrm, axis=1), 1.0, atol=1e-6)
 
 
-@settings(max_examples=25)
+@settings(max_examples=25 * SCALE)
 @given(data=st.data())
 def test_reset_is_exact_and_order_does_not_matter(rig, data):
     """Through the app (keys, set_contraction, reset), as the editor does it."""
@@ -287,7 +295,7 @@ def test_reset_is_exact_and_order_does_not_matter(rig, data):
         app.stop()
 
 
-@settings(max_examples=30)
+@settings(max_examples=30 * SCALE)
 @given(c=contractions(RANGES), perm=st.permutations(range(6)))
 def test_evaluation_is_independent_of_deformer_order(rig, c, perm):
     """Packing the same bases in another slot order (as a reordered scene file would) gives the same mesh."""

@@ -69,6 +69,12 @@ def asset() -> head.HeadAsset:
     return head.generate(HeadParams())
 
 
+@pytest.fixture(scope="module")
+def files(asset: head.HeadAsset) -> dict[str, bytes]:
+    """The file bytes of the fresh generation, encoded once (PNG encoding is the slow part)."""
+    return head.file_contents(asset)
+
+
 # ---------------------------------------------------------------- mesh checks shared with the sweep
 
 
@@ -148,8 +154,8 @@ def eye_centres(asset_or_field) -> list[np.ndarray]:
 # ---------------------------------------------------------------- tests on the shipped head
 
 
-def test_cache_is_up_to_date(asset: head.HeadAsset) -> None:
-    for name, data in head.file_contents(asset).items():
+def test_cache_is_up_to_date(files: dict[str, bytes]) -> None:
+    for name, data in files.items():
         path = DATA / name
         assert path.exists(), f"{path} missing: run `mimika head`"
         assert path.read_bytes() == data, f"{path} differs from a fresh generation: run `mimika head`"
@@ -244,8 +250,11 @@ def test_landmarks(asset: head.HeadAsset) -> None:
     assert loaded["nose_tip"][2] > loaded["subnasale"][2] > loaded["mouth_center"][2] - 1.0
 
 
-def test_cli_check(tmp_path: Path, asset: head.HeadAsset, monkeypatch: pytest.MonkeyPatch) -> None:
+def test_cli_check(
+    tmp_path: Path, asset: head.HeadAsset, files: dict[str, bytes], monkeypatch: pytest.MonkeyPatch
+) -> None:
     monkeypatch.setattr(head, "generate", lambda params: asset)  # the module fixture is a fresh generation
+    monkeypatch.setattr(head, "file_contents", lambda a: files)
     assert head.main(["--check"]) == 0
     assert head.main(["--check", "--out", str(tmp_path)]) == 1
 
@@ -253,13 +262,47 @@ def test_cli_check(tmp_path: Path, asset: head.HeadAsset, monkeypatch: pytest.Mo
 # ---------------------------------------------------------------- parameter sweep and parameter errors
 
 
-@pytest.mark.parametrize("spec", SPECS, ids=[s.name for s in SPECS])
-def test_parameter_sweep_keeps_mesh_valid(spec) -> None:
-    for value in (spec.low, spec.high):
-        params = HeadParams().replace(**{spec.name: value})
-        skin, fld, objects = head.generate_geometry(params, Detail(0.25))
-        check_skin(objects[0], eye_centres(fld), fld.a.eye_radius)
-        assert (fld(objects[3].positions) < 0.05).all(), "mouth interior pokes through the skin"
+# Parameters grouped by the part of the head they shape. A sweep run sets one parameter of every group to an
+# end of its range at once, so each parameter is checked at both ends with the rest of its own region at the
+# default (as a one-at-a-time sweep would) while other regions are at extremes too; 12 coarse generations
+# instead of 50.
+SWEEP_GROUPS: tuple[tuple[str, ...], ...] = (
+    ("head_width", "head_length", "crown_height", "forehead_slope", "forehead_width"),
+    ("brow_ridge", "eye_size", "eye_separation", "eye_opening", "eye_depth", "canthal_tilt"),
+    ("nose_length", "nose_width", "nose_projection"),
+    ("mouth_width", "lip_fullness"),
+    ("cheekbones", "cheek_fullness", "lower_face", "jaw_width", "chin_projection", "chin_width"),
+    ("neck_width", "neck_length", "ear_size"),
+)
+SWEEP_ROUNDS = max(len(g) for g in SWEEP_GROUPS)
+
+
+def sweep_params(round_index: int, high: bool) -> dict[str, float]:
+    values = {}
+    for g, group in enumerate(SWEEP_GROUPS):
+        spec = SPECS[[s.name for s in SPECS].index(group[(round_index + g) % len(group)])]
+        # alternate which end neighbouring groups take, so low/high combinations across regions vary
+        at_high = high if g % 2 == 0 else not high
+        values[spec.name] = spec.high if at_high else spec.low
+    return values
+
+
+def test_sweep_covers_every_parameter_end() -> None:
+    assert sorted(n for g in SWEEP_GROUPS for n in g) == sorted(s.name for s in SPECS)
+    seen = {
+        (name, v) for r in range(SWEEP_ROUNDS) for high in (False, True) for name, v in sweep_params(r, high).items()
+    }
+    for spec in SPECS:
+        assert (spec.name, spec.low) in seen and (spec.name, spec.high) in seen, spec.name
+
+
+@pytest.mark.parametrize("high", [False, True], ids=["a", "b"])
+@pytest.mark.parametrize("round_index", range(SWEEP_ROUNDS))
+def test_parameter_sweep_keeps_mesh_valid(round_index: int, high: bool) -> None:
+    values = sweep_params(round_index, high)
+    skin, fld, objects = head.generate_geometry(HeadParams().replace(**values), Detail(0.25))
+    check_skin(objects[0], eye_centres(fld), fld.a.eye_radius)
+    assert (fld(objects[3].positions) < 0.05).all(), f"mouth interior pokes through the skin ({values})"
 
 
 def test_load_params_errors(tmp_path: Path) -> None:

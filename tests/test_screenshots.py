@@ -33,3 +33,12 @@ def test_jpeg_drops_alpha_and_png_keeps_pixels(tmp_path):
 
 def test_stem_is_sortable_and_microsecond_precise():
     assert screenshot_stem(0.5) < screenshot_stem(0.500001)
+
+
+def test_saved_files_get_the_usual_permissions(tmp_path):
+    from engine.yamlio import atomic_write_bytes, default_file_mode
+
+    shot = write_new(tmp_path, "shot", ".jpg", b"x")
+    atomic_write_bytes(tmp_path / "saved.yaml", b"a: 1\n")
+    for path in (shot, tmp_path / "saved.yaml"):
+        assert path.stat().st_mode & 0o777 == default_file_mode()

@@ -41,6 +41,7 @@ def trace_inward(
         d = field(pts)
         outside = d > 2e-4
         r_out[active[outside]] = r[active[outside]]
+        # capped so thin parts cannot be jumped; the bisection below refines the last step
         step = np.clip(d * 0.7, 0.004, max_step)
         r[active[outside]] -= step[outside]
         active = active[outside]
@@ -65,7 +66,7 @@ def _box_exit(origin: Array, dirs: Array, box: tuple[Array, Array]) -> Array:
     return np.minimum(t_hi, t_lo).min(axis=1)
 
 
-def bisect_outward(field: Field, starts: Array, dirs: Array, r_max: float = 12.0, steps: int = 48) -> Array:
+def bisect_outward(field: Field, starts: Array, dirs: Array, r_max: float = 12.0, steps: int = 25) -> Array:
     """Distance from inside points `starts` along `dirs` to the first exit from the field (neck rings)."""
     n = len(dirs)
     rs = np.linspace(0.0, r_max, steps)

@@ -108,6 +108,18 @@ class HeadField:
         )
         return upper, lower
 
+    def nostrils(self, pts: Array) -> Array:
+        """Distance to the nostril cavities: teardrops pointing along the rays toward RAY_CENTRE, so the
+        star-shaped skin can follow them in (the rays see the nose's underside from below and in front)."""
+        p, a = self.params, self.a
+        nw = p.nose_width
+        ty, tz = a.nose_tip[1], a.nose_tip[2] - 0.8
+        nos = np.array([0.52 * nw, ty - 0.62 * p.nose_length - 0.46, tz - 1.15])
+        u = (RAY_CENTRE - nos) / np.linalg.norm(RAY_CENTRE - nos)
+        u[0] = 0.0
+        nq = np.column_stack([(np.abs(pts[:, 0]) - nos[0]) * 1.45 + nos[0], pts[:, 1], pts[:, 2]])
+        return sdf.round_cone(nq, tuple(nos - 0.3 * u), tuple(nos + 0.6 * u), 0.24, 0.15)
+
     def __call__(self, pts: Array) -> Array:
         p, a = self.params, self.a
         x, y, z = pts[:, 0], pts[:, 1], pts[:, 2]
@@ -136,9 +148,8 @@ class HeadField:
         neck = (np.sqrt(np.einsum("ij,ij->i", q, q)) - 1.0) * nr
         neck = np.maximum(neck, y - 0.0)  # column ends inside the skull
         # sternocleidomastoids: from behind the ear down and forward to the sternum, a hint of the V
-        scm = sdf.round_cone(
-            m, (0.42 * nr, -3.2, -2.4), (0.13 * nr, a.neck_bottom_y + 0.5, nz + 0.16 * (a.neck_bottom_y + 12.0) + 0.8 * nr), 1.05, 0.75
-        )
+        scm_end = (0.13 * nr, a.neck_bottom_y + 0.5, nz + 0.16 * (a.neck_bottom_y + 12.0) + 0.8 * nr)
+        scm = sdf.round_cone(m, (0.42 * nr, -3.2, -2.4), scm_end, 1.05, 0.75)
         neck = sdf.smin(neck, scm, 1.2)
         d = sdf.smin(d, neck, 3.0)
 
@@ -197,16 +208,21 @@ class HeadField:
         # (a shallow socket and a wide lid blend: a deep socket makes the lids read as rings)
         d = sdf.ssub(d, sdf.ellipsoid(m, (ex + 0.05, ey + 0.25, ez + 1.6), (1.8, 1.2, 1.1)), 0.9)
         d = sdf.smin(d, sdf.sphere(m, np.array(a.eye), a.lid_radius), 0.75)
-        d = sdf.smin(d, sdf.ellipsoid(m, (ex + 0.1, ey - 1.35, ez + 0.75), (1.7, 0.75, 0.85)), 0.8)
-        d = sdf.smin(d, sdf.ellipsoid(m, (ex + 0.05, ey + 0.95, ez + 0.75), (1.65, 0.5, 0.9)), 0.6)
+        d = sdf.smin(d, sdf.ellipsoid(m, (ex + 0.1, ey - 1.4, ez + 0.45), (1.6, 0.7, 0.8)), 0.8)
+        d = sdf.smin(d, sdf.ellipsoid(m, (ex + 0.05, ey + 1.0, ez + 0.55), (1.6, 0.45, 0.85)), 0.6)
 
         # Nose: a narrow bridge widening to the tip, a two-lobed tip, alar wings set off from the cheek by
         # their crease, a columella, and nostrils carved as real openings.
         tx, ty, tz = a.nose_tip
         nw = p.nose_width
         tz -= 0.8
+        # the bridge's cross-section widens toward the face (a wedge, not a tube): sloped sides face the
+        # rays from RAY_CENTRE, vertical sides would be seen edge-on and meshed with slivers
+        tn = np.clip((a.nasion[1] - y) / (a.nasion[1] - ty), 0.0, 1.0)
+        dorsum_z = a.nasion[2] + tn * (tz - a.nasion[2])
+        widen = 1.0 + 0.6 * np.clip(dorsum_z - z, 0.0, 3.0)
         bridge = sdf.round_cone(
-            np.column_stack([x * 1.15, y, z]),
+            np.column_stack([x * 1.3 / widen, y, z]),
             (0.0, a.nasion[1], a.nasion[2] - 0.3),
             (0.0, ty + 0.45, tz - 0.3),
             0.55,
@@ -216,17 +232,14 @@ class HeadField:
         d = sdf.smin(d, sdf.ellipsoid(m, (0.28, ty, tz - 0.05), (0.62, 0.66, 0.72)), 0.5)
         alar_y = ty - 0.62 * p.nose_length
         ala_c = (1.05 * nw, alar_y, tz - 1.3)
-        d = sdf.smin(d, sdf.ellipsoid(m, ala_c, (0.55 * nw, 0.5, 0.78)), 0.45)
+        d = sdf.smin(d, sdf.ellipsoid(m, ala_c, (0.55 * nw, 0.5, 0.72)), 0.7)
         d = sdf.smin(d, sdf.ellipsoid(pts, (0.0, alar_y - 0.05, tz - 1.55), (1.0 * nw, 0.45, 1.1)), 0.6)
-        # alar-facial groove around the back of each wing, and the crease above it
-        d = sdf.ssub(d, sdf.ellipsoid(m, (1.6 * nw + 0.05, alar_y + 0.05, tz - 1.75), (0.2, 0.65, 0.55)), 0.35)
-        d = sdf.ssub(d, sdf.ellipsoid(m, (1.0 * nw, alar_y + 0.55, tz - 0.95), (0.5 * nw, 0.1, 0.45)), 0.25)
+        # alar-facial groove around the back of each wing (shallow: the rays cannot see under an overhang,
+        # a deep groove turns into slivers; the crease above the wing is left to the texture for the same reason)
+        d = sdf.ssub(d, sdf.ellipsoid(m, (1.68 * nw, alar_y + 0.05, tz - 1.8), (0.16, 0.6, 0.5)), 0.45)
         # nostrils: teardrop cavities pointing along the rays toward RAY_CENTRE, so the star-shaped skin can
         # follow them in (the rays see the nose's underside from below and front)
-        nos = np.array([0.52 * nw, alar_y - 0.46, tz - 1.15])
-        u = (RAY_CENTRE * np.array([0.0, 1.0, 1.0]) - nos) / np.linalg.norm(RAY_CENTRE - nos)
-        nq = np.column_stack([(m[:, 0] - nos[0]) * 1.45 + nos[0], y, z])
-        d = sdf.ssub(d, sdf.round_cone(nq, tuple(nos - 0.3 * u), tuple(nos + 0.6 * u), 0.24, 0.15), 0.12)
+        d = sdf.ssub(d, self.nostrils(pts), 0.12)
 
         # Lips: bent ellipsoids following the teeth arch, split by a groove along the lip line.
         hw = a.mouth_half_width

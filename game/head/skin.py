@@ -312,7 +312,11 @@ def build_skin(params: HeadParams, detail: Detail | None = None) -> tuple[Skin, 
         spacing = float(np.mean(np.linalg.norm(outer - np.roll(outer, 1, axis=0), axis=1)))
         keep &= ~sp.inside_outer(bg, 0.75 * spacing)
     bg = bg[keep]
-    r_bg = trace_inward(fld, RAY_CENTRE, bg, box=fld.bounds())
+    # the O-grid rings' rays are traced in the same batch as the background (fewer, larger field calls)
+    ring_dirs = [[_plane_dir(sp.ring(k), sp.z_plane) for k in range(len(sp.steps))] for sp in specs]
+    flat = np.concatenate([bg] + [d for per in ring_dirs for d in per])
+    r_all = trace_inward(fld, RAY_CENTRE, flat, box=fld.bounds())
+    r_bg, r_flat = r_all[: len(bg)], r_all[len(bg) :]
     p_bg = RAY_CENTRE + r_bg[:, None] * bg
     o, _, _, normal = _neck_frame(an, 0.0)
     above = (p_bg - o) @ normal > 0.8 * neck_spacing
@@ -332,9 +336,6 @@ def build_skin(params: HeadParams, detail: Detail | None = None) -> tuple[Skin, 
 
     # --- O-grid rings (outermost ring first, it joins the hull); all rays traced in one batch
     ring_idx: dict[str, list[Array]] = {}
-    ring_dirs = [[_plane_dir(sp.ring(k), sp.z_plane) for k in range(len(sp.steps))] for sp in specs]
-    flat = np.concatenate([d for per in ring_dirs for d in per])
-    r_flat = trace_inward(fld, RAY_CENTRE, flat, box=fld.bounds())
     at = 0
     for sp, per in zip(specs, ring_dirs, strict=True):
         K = len(sp.steps) - 1
@@ -355,7 +356,8 @@ def build_skin(params: HeadParams, detail: Detail | None = None) -> tuple[Skin, 
                     target = np.where(hit, t_hit, r - 0.3)
                     target = np.minimum(target, r - 0.04)
                 else:
-                    target = r - MOUTH_DEPTH
+                    # shallower toward the corners: a full-depth fold there reads as a cut past the lips
+                    target = r - MOUTH_DEPTH * (1.0 - 0.75 * np.abs(np.cos(sp.t)) ** 6)
                 r = r - tuck_table[k] * (r - target)
             rows[k] = add(d, RAY_CENTRE + r[:, None] * d)
         ring_idx[sp.name] = rows

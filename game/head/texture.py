@@ -43,6 +43,12 @@ def skin_textures(
     flat = P.reshape(-1, 3)
     mirror = np.column_stack([np.abs(flat[:, 0]), flat[:, 1], flat[:, 2]]).reshape(P.shape)
     shape = (size, size)
+    # world size of a texel along u and v: where one texel spans much more skin than usual (the nose's sides,
+    # seen edge-on by the spherical map) fine detail would smear into streaks, so it is faded out there
+    du = np.linalg.norm(np.gradient(P, axis=1), axis=-1)
+    dv = np.linalg.norm(np.gradient(P, axis=0), axis=-1)
+    stretch = np.maximum(du, dv) / (np.median(np.minimum(du, dv)) + 1e-9)
+    detail = ndimage.gaussian_filter(np.clip((4.0 - stretch) / 2.5, 0.0, 1.0), 2.0, mode="nearest")
     blotch = fractal(shape, 6, 4, SEED)
     fine = fractal(shape, 96, 3, SEED + 1, gain=0.6)
     pores = fractal(shape, 384, 2, SEED + 2, gain=0.7)
@@ -82,47 +88,55 @@ def skin_textures(
     s = np.clip((bx - (ex - 1.9)) / 3.9, 0.0, 1.0)
     brow_y = 1.75 + 0.45 * np.sin(np.pi * np.clip(s * 0.9 + 0.1, 0, 1)) - 0.35 * s * s
     thick = 0.5 - 0.28 * s
-    inside = np.clip((thick - np.abs(P[..., 1] - brow_y)) / 0.12, 0.0, 1.0)
-    inside *= np.clip((bx - (ex - 2.05)) / 0.35, 0.0, 1.0) * np.clip((ex + 2.1 - bx) / 0.4, 0.0, 1.0)
-    inside *= P[..., 2] > 4.0
+    # soft edges (0.3 cm feather) and density falling off toward the tail: no painted outline
+    inside = np.clip((thick - np.abs(P[..., 1] - brow_y)) / 0.3 + 0.5, 0.0, 1.0) ** 1.5
+    inside *= np.clip((bx - (ex - 2.05)) / 0.6, 0.0, 1.0) * np.clip((ex + 2.1 - bx) / 0.9, 0.0, 1.0)
+    inside = ndimage.gaussian_filter(inside * (P[..., 2] > 4.0), 1.0, mode="nearest")
     rng = np.random.default_rng(SEED + 3)
-    streak = ndimage.gaussian_filter(rng.random(shape), (0.6, 5.0), mode="wrap")
-    streak = (streak - streak.mean()) / (streak.std() + 1e-9)
-    brow = inside * np.clip(0.65 + 0.35 * streak, 0.0, 1.0)
-    col = _mix(col, (0.3, 0.21, 0.16), 0.72 * brow)
+    # hairs: thin strokes a few texels long, lying along the brow (u), sparse enough to show skin between
+    hairs = ndimage.gaussian_filter(rng.random(shape), (0.5, 2.2), mode="wrap")
+    hairs = (hairs - hairs.mean()) / (hairs.std() + 1e-9)
+    streak = np.clip(hairs, -2.0, 2.0) / 2.0
+    brow = inside * np.clip(0.45 + 0.75 * streak, 0.0, 1.0)
+    col = _mix(col, (0.27, 0.19, 0.14), 0.8 * brow)
 
     # lips: vermilion from the lip bodies; the rolled-in margins darker
     upper, lower = fld.lips(flat)
     lipd = np.minimum(upper, lower).reshape(shape)
-    lip = np.clip((0.06 - lipd) / 0.08, 0.0, 1.0) * (P[..., 2] > mz - 2.5)
-    col = _mix(col, (0.72, 0.38, 0.37), 0.8 * lip * (0.9 + 0.1 * fine))
-    inner = np.clip((mz - 0.75 - P[..., 2]) / 0.4, 0.0, 1.0) * _gauss(
-        P, (0.0, my, mz - 1.0), (an.mouth_half_width, 0.9, 1.5)
-    )
-    col = _mix(col, (0.5, 0.2, 0.2), 0.85 * inner)
+    hw = an.mouth_half_width
+    corners = np.clip((hw * 1.02 - np.abs(P[..., 0])) / 0.35, 0.0, 1.0)  # vermilion ends at the corners
+    lip = np.clip((0.1 - lipd) / 0.14, 0.0, 1.0) * (P[..., 2] > mz - 2.5) * corners
+    lip = ndimage.gaussian_filter(lip, 1.0, mode="nearest")
+    col = _mix(col, (0.7, 0.34, 0.33), 0.75 * lip * (0.92 + 0.08 * fine))
+    inner = np.clip((mz - 0.3 - P[..., 2]) / 0.3, 0.0, 1.0) * _gauss(P, (0.0, my, mz - 1.0), (hw * 0.8, 0.9, 1.5))
+    col = _mix(col, (0.36, 0.13, 0.13), 0.9 * inner * corners)
 
     # lid margins and the inner corners pinker; nostrils dark inside
     eye_d = np.linalg.norm(mirror - np.asarray(an.eye), axis=-1)
     margin = np.clip((an.lid_radius - 0.02 - eye_d) / 0.12, 0.0, 1.0)
     col = _mix(col, (0.78, 0.45, 0.45), 0.7 * margin)
-    nost = _gauss(
-        mirror, (0.55 * an.p.nose_width, ty - 0.6 * an.p.nose_length - 0.45, tz - 1.5), (0.22, 0.12, 0.35)
-    )
-    col = _mix(col, (0.25, 0.12, 0.1), 0.9 * np.clip(nost * 1.6, 0, 1))
+    nost = np.clip(-fld.nostrils(flat).reshape(shape) / 0.12, 0.0, 1.0)
+    col = _mix(col, (0.22, 0.1, 0.09), 0.9 * nost)
+    # a little shade in the alar crease and the nasolabial fold
+    nw = an.p.nose_width
+    alar_y = ty - 0.62 * an.p.nose_length
+    crease = _gauss(mirror, (1.6 * nw, alar_y + 0.1, tz - 2.4), (0.25, 0.55, 0.6))
+    col *= (1.0 - 0.12 * crease)[..., None]
 
-    col *= (1.0 + 0.03 * pores)[..., None]
+    col *= (1.0 + 0.02 * pores * detail)[..., None]
     diffuse = Image.fromarray(np.clip(col * 255.0 + 0.5, 0, 255).astype(np.uint8), "RGB")
 
     # normal map from a height field: pores, brow hair, vertical lip lines, faint forehead lines
-    h = 0.5 * pores + 0.25 * fine
-    h += 0.8 * brow * streak
+    h = 0.3 * pores + 0.15 * fine
+    h += 0.3 * brow * streak
     lip_lines = np.sin(P[..., 0] * 2 * np.pi / 0.12 + 2.0 * fine)
-    h += 0.6 * lip * lip_lines
+    h += 0.4 * lip * lip_lines
     forehead = (
         np.clip((P[..., 1] - 3.0) / 1.0, 0, 1) * np.clip((5.8 - P[..., 1]) / 1.0, 0, 1) * (P[..., 2] > 5.0)
     )
     h += 0.5 * forehead * np.sin(P[..., 1] * 2 * np.pi / 0.9 + 1.5 * blotch)
-    h = h * (1.0 - scalp) + scalp * 0.8 * pores
+    h = h * (1.0 - scalp) + scalp * 0.6 * pores
+    h = h * detail
     gy, gx = np.gradient(h)
     strength = 0.35
     n = np.stack([-strength * gx, strength * gy, np.ones(shape)], axis=-1)  # row axis points down (-v)
