@@ -147,6 +147,38 @@ EXTRA = """
   broad, low-amplitude motion ARKit spreads over the cheeks and neck is where most of the residual sits.
 - `AU45` (blink) is compared with `eyeBlink`, `AU5` with `eyeWide`, `AU6`/`AU7` with `cheekSquint`/`eyeSquint`.
 - The ICT eyeballs do not move in `eyeLook*`, so gaze (AU61–64) has no counterpart here.
+
+## Where the placement is anatomy and where it is only a direction field
+
+Placements were found by bounded Nelder-Mead searches against these shapes (benchmarks/muscle_rig.py records
+them). Where the search was bounded to anatomical regions the muscle sits where the real one does:
+
+- `levator_labii`: origin on the infraorbital margin below the eye, insertion in the upper lip lateral to the
+  philtrum. `AU10` also fires `levator_nasi` at 0.3 (the alaeque nasi part of the same muscle).
+- `depressor_labii`: origin on the mandible's lower border lateral to the symphysis, insertion in the lower
+  lip. A search that let the origin go under the jaw into the neck gained only 0.01 (0.786), so it stays on
+  the bone. `AU16` adds a jaw component (0.025).
+- `lid_lower`: a rotation about the eyeball centre whose axis is tilted from the right axis toward up, so the
+  lower lid and the skin below it rise toward the medial canthus (the palpebral orbicularis pulls toward the
+  medial palpebral ligament); it reaches 120° beyond the margin, i.e. into the upper cheek.
+- `orbicularis_oculi` (AU6): the orbital ring's lower part as a sphincter sector centred 1.9 cm lateral of the
+  eye centre, with `sideways: 0.05` (the arc below the eye mostly rises as it shortens) and `profile: smooth`.
+  Its ellipse is 22 cm tall, far beyond the real muscle, because ARKit's cheekSquint lifts the whole cheek
+  down to the jaw line: the lower part of that ellipse stands for passive tissue pushed up, not muscle.
+- `mentalis` (AU17) is not a Waters cone: a cone from its real origin (the incisive fossa, below the lower
+  incisors) opens downward and cannot reach the lower lip, which mouthShrugLower pushes up and forward. It is
+  modelled as the lower half of an ellipse around the mouth centre squeezed upward (`sideways: 0`, with
+  `protrude`): the chin boss pushed toward the mouth. The centre is the mouth, not a point in the air.
+
+Still off-anatomy from the earlier search (left as they were, since their AUs meet the goal): the
+`corrugator` attachments lie 5–7 cm in front of the face (glabella + (±4.3, −6.8, 7.2) cm) and the
+`levator_nasi` attachments about 2 cm in front of the forehead skin above the inner canthus. They work as direction fields (the skin moves toward a point), not as muscles with bone
+origins. The MakeHuman scene (tests/scenes/makehuman.yaml) places its corrugator and levator_nasi on the bone
+(glabella, frontal process of the maxilla) instead, tuned by eye rather than against ARKit.
+
+Below the goal: `AU6` (0.796; a sphincter cannot also make ARKit's slight brow lowering across the forehead
+and the motion near the lip corner) and `AU16` (0.769; mouthLowerDown also moves the upper lip and the chin
+down and back, which one linear muscle plus a small jaw rotation does not reproduce).
 """
 
 

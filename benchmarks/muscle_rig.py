@@ -33,17 +33,21 @@ SIDED: list[Spec] = [
     {"name": "corrugator_R", "type": "linear", "attachment": at("glabella", 4.32, -6.8, 7.24),
      "insertion": at("brow_R_mid", -3.07, 0.51, 7.73), "angle": 43.35, "strength": 0.11,
      "slide": True},
+    # orbital part: the arc below the eye mostly rises as it shortens (sideways 0.05), pushing the cheek up and
+    # a little forward; 'smooth' so its rim leaves no crease on the cheek
     {"name": "orbicularis_oculi_R", "type": "sphincter",
-     "center": at("eye_R_center", -1.79, 0.41, -0.67), "width": 6.14, "height": 14.0,
-     "depth": 4.0, "inner": 0.34, "strength": 0.45, "protrude": 0.23, "sector": [209.64, 303.99]},
+     "center": at("eye_R_center", -1.93, 0.07, -0.25), "width": 8.9, "height": 22.09,
+     "depth": 4.46, "inner": 0.0, "strength": 0.45, "protrude": 0.35, "sector": [148.84, 335.51],
+     "sideways": 0.05, "profile": "smooth"},
     {"name": "levator_nasi_R", "type": "linear",
      "attachment": at("eye_R_inner", -0.03, 4.27, 3.17),
      "insertion": at("nostril_R", -2.34, 0.46, -0.24), "angle": 29.39, "strength": 0.11,
      "slide": True},
+    # origin on the infraorbital margin below the eye, insertion in the upper lip lateral to the philtrum
     {"name": "levator_labii_R", "type": "linear",
-     "attachment": at("eye_R_center", 0.01, 1.11, 2.25),
-     "insertion": at("upper_lip_center", -2.64, 1.04, -1.56), "angle": 31.87,
-     "strength": 0.11, "slide": True},
+     "attachment": at("eye_R_center", 0.0, -1.1, 1.3),
+     "insertion": at("upper_lip_center", -2.01, 0.37, -0.77), "angle": 24.5,
+     "falloff_start": 4.87, "falloff_end": 6.76, "strength": 0.11, "slide": True},
     {"name": "zygomatic_minor_R", "type": "linear",
      "attachment": at("cheekbone_R", 0.0, 0.0, -0.5), "insertion": at("upper_lip_center", -1.7, -0.3, -0.5),
      "angle": 25, "strength": 0.12, "slide": True},
@@ -60,26 +64,31 @@ SIDED: list[Spec] = [
      "attachment": at("chin", -5.3, -2.17, -2.24),
      "insertion": at("lip_corner_R", -0.59, -0.0, -0.25), "angle": 16.27, "strength": 0.07,
      "slide": True},
+    # origin on the mandible's lower border lateral to the symphysis, insertion in the lower lip
     {"name": "depressor_labii_R", "type": "linear",
-     "attachment": at("chin", -1.22, -0.94, -2.4),
-     "insertion": at("lower_lip_center", -1.68, -2.65, 0.59), "angle": 54.76,
-     "strength": 0.16, "slide": True},
+     "attachment": at("chin", -1.79, -1.78, -2.47),
+     "insertion": at("lower_lip_center", -0.86, 0.07, -0.34), "angle": 23.85,
+     "falloff_start": 3.64, "falloff_end": 7.32, "strength": 0.16, "slide": True},
     {"name": "lid_upper_R", "type": "eyelid", "center": "eye_R_center", "lid": "lid_R_upper",
      "closed_at": at("lid_R_lower", 0.0, 0.1, 0.0), "radius": "eye_radius",
      "range": [-0.6, 1.0], "margin": 32.25, "hold": 10.91, "reach": 17.16, "shell": 1.39, "objects": "LIDS"},
+    # the lower lid (and the skin below it, as the palpebral orbicularis tightens) turns up and toward the
+    # medial canthus: the axis is tilted from 'right' toward 'up'
     {"name": "lid_lower_R", "type": "eyelid", "center": "eye_R_center", "lid": "lid_R_lower",
-     "closed_at": at("lid_R_upper", 0.0, -0.1, 0.0), "radius": "eye_radius", "overshoot": 0.7,
-     "margin": 12.05, "hold": 0.0, "reach": 68.92, "shell": 2.24, "objects": "LIDS"},
+     "closed_at": at("lid_R_upper", 0.0, -0.1, 0.0), "radius": "eye_radius", "overshoot": 1.2,
+     "margin": 40.0, "hold": 0.15, "reach": 120.0, "shell": 2.26, "width": 2.36, "axis": [1.0, -0.441, -0.063],
+     "objects": "LIDS"},
 ]
 
 MIDLINE: list[Spec] = [
     {"name": "procerus", "type": "linear",
      "attachment": at("nose_bridge", 0.0, -1.2, 0.2), "insertion": at("glabella", 0.0, 0.8, 0.0),
      "angle": 35, "strength": 0.12, "slide": True},
-    {"name": "mentalis", "type": "linear",
-     "attachment": at("lower_lip_center", 0.11, 7.95, 5.25),
-     "insertion": at("chin", 0.14, 0.47, 9.69), "angle": 65.13, "strength": 0.22,
-     "slide": True},
+    # mentalis raises the chin boss and pushes the lower lip up and out; modelled as the lower half of an
+    # ellipse around the mouth squeezed upward (no sideways squeeze), not as a Waters cone (see docs/fidelity.md)
+    {"name": "mentalis", "type": "sphincter", "center": "mouth_center", "width": 12.0, "height": 11.97,
+     "depth": 6.0, "inner": 0.0, "strength": 0.9, "protrude": 0.57, "sector": [180.0, 360.0], "sideways": 0.0,
+     "profile": "smooth"},
     {"name": "orbicularis_oris", "type": "sphincter", "center": "mouth_center",
      "width": 6.6, "height": 4.6, "depth": 3.0, "inner": 0.55, "strength": 0.22, "protrude": 0.15},
     {"name": "lips_pucker", "type": "sphincter", "center": "mouth_center", "width": 12.0, "height": 5.07,

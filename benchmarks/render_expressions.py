@@ -1,6 +1,7 @@
 """Render every expression preset of a scene into a labelled grid (python -m benchmarks.render_expressions).
 
-    python -m benchmarks.render_expressions tests/scenes/makehuman.yaml docs/images/expressions_makehuman.png
+    python -m benchmarks.render_expressions tests/scenes/makehuman.yaml docs/images/expressions_makehuman.png \\
+        --size 320 --distance 0.65 --target nose_tip
 """
 
 from __future__ import annotations

@@ -39,8 +39,8 @@ action_units:
     L: {levator_nasi_L: 1.0}
   AU10:
     name: upper lip raiser
-    R: {levator_labii_R: 1.0}
-    L: {levator_labii_L: 1.0}
+    R: {levator_labii_R: 1.0, levator_nasi_R: 0.3}
+    L: {levator_labii_L: 1.0, levator_nasi_L: 0.3}
   AU11:
     name: nasolabial deepener
     R: {zygomatic_minor_R: 1.0}
@@ -59,6 +59,7 @@ action_units:
     L: {depressor_anguli_L: 1.0}
   AU16:
     name: lower lip depressor
+    muscles: {jaw: 0.025}
     R: {depressor_labii_R: 1.0}
     L: {depressor_labii_L: 1.0}
   AU17:
@@ -132,8 +133,8 @@ action_units:
 # docs/images; disgust and contempt from the same chapter (asymmetric raised upper lip; one-sided smile).
 expressions:
   surprise: {AU1: 1.0, AU2: 1.0, AU5: 1.0, AU26: 0.6, AU25: 0.6, AU16: 0.2, AU20: 0.1, AU15: 0.1}
-  fear: {AU1: 1.0, AU2: 0.5, AU4: 0.6, AU5: 1.0, AU7: 0.2, AU20: 1.0, AU25: 0.6, AU26: 0.3, AU15: 0.2}
-  anger: {AU4: 1.0, AU7: 0.9, AU5: 0.3, AU9: 0.3, AU10: 0.5, AU23: 0.6, AU17: 0.4, AU20: 0.2, AU26: 0.1}
+  fear: {AU1: 1.0, AU2: 0.5, AU4: 0.3, AU5: 1.0, AU20: 1.0, AU25: 0.6, AU26: 0.15, AU15: 0.2}
+  anger: {AU4: 1.0, AU7: 0.6, AU5: 0.3, AU9: 0.3, AU10: 0.5, AU23: 0.6, AU17: 0.4, AU20: 0.2, AU26: 0.1}
   joy: {AU6: 0.6, AU12: 1.0, AU25: 0.4, AU26: 0.15, AU14: 0.2, AU1: 0.1}
   sadness: {AU1: 1.0, AU4: 0.6, AU15: 1.0, AU17: 0.6, AU41: 0.3, AU23: 0.2}
   disgust: {AU9: 0.6, AU10: 0.4, AU10R: 0.3, AU4: 0.4, AU15: 0.3, AU16: 0.2, AU17: 0.5, AU25: 0.2}

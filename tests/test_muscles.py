@@ -17,7 +17,14 @@ from engine.errors import SceneError  # noqa: E402
 from engine.evaluate import evaluate  # noqa: E402
 from engine.influence import pack  # noqa: E402
 from engine.mesh import face_normal_sums  # noqa: E402
-from engine.muscles import linear_delta, sector_weight, sheet_delta, sphincter_delta, waters_weights  # noqa: E402
+from engine.muscles import (  # noqa: E402
+    bulge_delta,
+    linear_delta,
+    sector_weight,
+    sheet_delta,
+    sphincter_delta,
+    waters_weights,
+)
 from engine.rotations import angles_about, jaw_weights, lid_weights  # noqa: E402
 from engine.scene import load_scene  # noqa: E402
 
@@ -73,6 +80,32 @@ def test_sphincter_hand_computed():
     # inside 'inner' the weight is 1: a uniform squeeze (0.25 → 0.5 of the ring radius)
     d = sphincter_delta(pts, np.zeros(3), (2.0, 1.0), 0.5, 0.5, 0.0)
     np.testing.assert_allclose(d[3], [-0.25, 0.0, 0.0], atol=1e-12)
+
+
+def test_sphincter_sideways_and_smooth_profile():
+    pts = np.array([[1.0, 0.5, 0.0]])
+    e = math.sqrt(0.5)  # elliptical radius √((1/2)² + (0.5/1)²)
+    d = sphincter_delta(pts[:1], np.zeros(3), (2.0, 1.0), 0.0, 0.5, 0.0, squeeze=(0.2, 1.0))
+    w = math.cos(e * math.pi / 2)
+    np.testing.assert_allclose(d[0], [-0.5 * w * 0.2, -0.5 * w * 0.5, 0.0], atol=1e-12)
+    # 'smooth': (1 + cos(e·π))/2, and it meets 0 at the rim with zero slope (no crease there)
+    d = sphincter_delta(pts[:1], np.zeros(3), (2.0, 1.0), 0.0, 0.5, 0.1, smooth=True)
+    ws = 0.5 * (1.0 + math.cos(e * math.pi))
+    np.testing.assert_allclose(d[0], [-0.5 * ws, -0.25 * ws, 0.1 * ws], atol=1e-12)
+    near_rim = np.array([[1.98, 0.0, 0.0], [1.99, 0.0, 0.0]])
+    z = sphincter_delta(near_rim, np.zeros(3), (2.0, 1.0), 0.0, 0.5, 1.0, smooth=True)[:, 2]
+    zc = sphincter_delta(near_rim, np.zeros(3), (2.0, 1.0), 0.0, 0.5, 1.0)[:, 2]
+    assert z[1] < 1e-3 and (z[0] - z[1]) / 0.01 < 0.05 < (zc[0] - zc[1]) / 0.01  # flat vs sloped at the rim
+
+
+def test_bulge_along_normal_with_the_waters_weight():
+    pts = np.array([[2.0, 0.0, 0.0], [2.0, 2.0, 0.0], [0.0, 3.0, 0.0]])
+    normals = np.array([[0.0, 0.0, 1.0]] * 3)
+    a, i = np.zeros(3), np.array([2.0, 0.0, 0.0])
+    k = waters_weights(pts, a, i, 50.0, 2.0, 3.0)
+    d = bulge_delta(pts, normals, a, i, 50.0, 2.0, 3.0, 0.4)
+    np.testing.assert_allclose(d, 0.4 * k[:, None] * normals, atol=1e-12)
+    assert d[0, 2] == pytest.approx(0.4) and d[2, 2] == 0.0  # full at Rs on the axis, none outside the cone
 
 
 def test_sector_weight():
@@ -146,6 +179,10 @@ muscles:
     strength: 0.2
   - {name: oris, type: sphincter, center: mouth, width: 6, height: 3, depth: 3, strength: 0.4, protrude: 0.5}
   - {name: oculi, type: sphincter, center: mouth, width: 6, height: 3, depth: 3, sector: [180, 360]}
+  - {name: cheek, type: sphincter, center: mouth, width: 8, height: 6, depth: 3, sector: [180, 360], sideways: 0.1,
+     profile: smooth, protrude: 0.3}
+  - {name: bulgy, type: linear, attachment: [0, -4, 6], insertion: [0, -7, 8.5], angle: 50, strength: 0.3,
+     bulge: 0.4, slide: true}
   - {name: jaw, type: jaw, pivot: [0, 0, 0], mouth: mouth, angle: 20, rigid: [teeth], objects: [skin]}
   - {name: lid, type: eyelid, center: [-3, 3, 8.5], lid: [-3, 4.2, 9.4], closed_at: [-3, 2.0, 9.7],
      radius: eye_radius, objects: [skin]}
@@ -166,8 +203,8 @@ def ball_scene(tmp_path_factory) -> Path:
 def test_every_type_builds(ball_scene):
     scene = load_scene(ball_scene)
     kinds = {d.name: b.kind for d, b in zip(scene.spec.deformers, scene.bases, strict=True)}
-    assert kinds == {"zyg": ADD, "slid": ADD, "front": ADD, "oris": ADD, "oculi": ADD, "jaw": ROTATE,
-                     "lid": ROTATE, "gaze": ROTATE}
+    assert kinds == {"zyg": ADD, "slid": ADD, "front": ADD, "oris": ADD, "oculi": ADD, "cheek": ADD, "bulgy": ADD,
+                     "jaw": ROTATE, "lid": ROTATE, "gaze": ROTATE}
     assert all(b.count > 0 for b in scene.bases)
     by = dict(zip((d.name for d in scene.spec.deformers), scene.bases, strict=True))
     # slide: displacement is tangent to the skin
@@ -181,6 +218,11 @@ def test_every_type_builds(ball_scene):
     w = dict(zip(by["jaw"].index, by["jaw"].weight, strict=True))
     assert {w.get(t, 0.0) for t in teeth} <= {0.0, 1.0} and max(w.get(t, 0.0) for t in teeth) == 1.0
     assert by["gaze"].count == len(scene.mesh.part_positions["eye_R"])
+    # sideways 0.1: the squeeze is mostly vertical; a bulge pushes along the normal even with slide
+    d = by["cheek"].delta
+    assert np.abs(d[:, 0]).max() < 0.3 * np.abs(d[:, 1]).max()
+    normals = scene.mesh.normals[by["bulgy"].index]
+    assert np.sum(by["bulgy"].delta * normals, axis=1).max() > 0.1
 
 
 def _evaluate(scene, c):
@@ -226,6 +268,7 @@ def test_order_independent_and_linear(ball_scene):
     ("  - {name: m, type: sphincter, center: mouth, width: 6, height: 3}", "missing the required key 'depth'"),
     ("  - {name: m, type: eyelid, center: [0, 0, 0], lid: [0, 1, 9], radius: eye_radus}", "eye_radius"),
     ("  - {name: m, type: gaze, objects: [eye_X]}", "eye_X"),
+    ("  - {name: m, type: sphincter, center: mouth, width: 6, height: 3, depth: 3, profile: smoth}", "did you mean"),
     ("  - {name: m, type: linar, attachment: [0, 0, 0], insertion: [0, 0, 9]}", "did you mean 'linear'"),
 ])
 def test_errors_have_file_and_line(ball_scene, tmp_path, bad, message):

@@ -2,9 +2,9 @@
 # Units: centimetres unless a parameter says 'factor' (a multiplier of the average adult anatomy).
 # Each line: name: value  # meaning [low .. high] (default). Unknown/out-of-range keys are errors.
 
-head_width: 15      # skull width at the parietals (cm) [13.5 .. 16.5] (default 15)
+head_width: 15.8    # skull width at the parietals (cm) [13.5 .. 16.5] (default 15.8)
 head_length: 19.5    # skull length, forehead to back of head (cm) [18 .. 21] (default 19.5)
-crown_height: 11.5    # crown height above the eye line (cm) [10.5 .. 12.5] (default 11.5)
+crown_height: 11      # crown height above the eye line (cm) [10.5 .. 12.5] (default 11)
 forehead_slope: 0       # -1 upright forehead .. +1 strongly sloping back [-1 .. 1] (default 0)
 forehead_width: 1       # width of the forehead and temples (factor) [0.85 .. 1.15] (default 1)
 brow_ridge: 1       # prominence of the brow ridge (factor) [0.3 .. 1.8] (default 1)
@@ -24,6 +24,6 @@ lower_face: 1       # height of the face below the eyes (factor) [0.9 .. 1.1] (d
 jaw_width: 10.4    # distance between the jaw angles (cm) [9.4 .. 11.6] (default 10.4)
 chin_projection: 0       # chin forward (+) or receding (-) (cm) [-0.5 .. 0.5] (default 0)
 chin_width: 1       # width of the chin (factor) [0.8 .. 1.25] (default 1)
-neck_width: 11.5    # neck width (cm) [10 .. 12.5] (default 11.5)
-neck_length: 7       # visible neck below the jaw (cm) [5.5 .. 9] (default 7)
+neck_width: 12      # neck width (cm) [10 .. 12.5] (default 12)
+neck_length: 6       # visible neck below the jaw (cm) [5.5 .. 9] (default 6)
 ear_size: 1       # ear size (factor) [0.85 .. 1.15] (default 1)

@@ -25,9 +25,9 @@ class ParamSpec:
 # Order here is the order in params.yaml. Ranges are chosen so every combination stays a valid mesh
 # (the sweep test in tests/test_head.py walks each one across its range).
 SPECS: tuple[ParamSpec, ...] = (
-    ParamSpec("head_width", 15.0, 13.5, 16.5, "skull width at the parietals (cm)"),
+    ParamSpec("head_width", 15.8, 13.5, 16.5, "skull width at the parietals (cm)"),
     ParamSpec("head_length", 19.5, 18.0, 21.0, "skull length, forehead to back of head (cm)"),
-    ParamSpec("crown_height", 11.5, 10.5, 12.5, "crown height above the eye line (cm)"),
+    ParamSpec("crown_height", 11.0, 10.5, 12.5, "crown height above the eye line (cm)"),
     ParamSpec("forehead_slope", 0.0, -1.0, 1.0, "-1 upright forehead .. +1 strongly sloping back"),
     ParamSpec("forehead_width", 1.0, 0.85, 1.15, "width of the forehead and temples (factor)"),
     ParamSpec("brow_ridge", 1.0, 0.3, 1.8, "prominence of the brow ridge (factor)"),
@@ -47,8 +47,8 @@ SPECS: tuple[ParamSpec, ...] = (
     ParamSpec("jaw_width", 10.4, 9.4, 11.6, "distance between the jaw angles (cm)"),
     ParamSpec("chin_projection", 0.0, -0.5, 0.5, "chin forward (+) or receding (-) (cm)"),
     ParamSpec("chin_width", 1.0, 0.8, 1.25, "width of the chin (factor)"),
-    ParamSpec("neck_width", 11.5, 10.0, 12.5, "neck width (cm)"),
-    ParamSpec("neck_length", 7.0, 5.5, 9.0, "visible neck below the jaw (cm)"),
+    ParamSpec("neck_width", 12.0, 10.0, 12.5, "neck width (cm)"),
+    ParamSpec("neck_length", 6.0, 5.5, 9.0, "visible neck below the jaw (cm)"),
     ParamSpec("ear_size", 1.0, 0.85, 1.15, "ear size (factor)"),
 )
 
@@ -57,9 +57,9 @@ SPEC_BY_NAME: dict[str, ParamSpec] = {s.name: s for s in SPECS}
 
 @dataclass(frozen=True)
 class HeadParams:
-    head_width: float = 15.0
+    head_width: float = 15.8
     head_length: float = 19.5
-    crown_height: float = 11.5
+    crown_height: float = 11.0
     forehead_slope: float = 0.0
     forehead_width: float = 1.0
     brow_ridge: float = 1.0
@@ -79,8 +79,8 @@ class HeadParams:
     jaw_width: float = 10.4
     chin_projection: float = 0.0
     chin_width: float = 1.0
-    neck_width: float = 11.5
-    neck_length: float = 7.0
+    neck_width: float = 12.0
+    neck_length: float = 6.0
     ear_size: float = 1.0
 
     def __post_init__(self) -> None:

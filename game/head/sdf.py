@@ -50,3 +50,24 @@ def ssub(a: Array, b: Array, k: float) -> Array:
 def smoothstep(e0: float, e1: float, x: Array) -> Array:
     t = np.clip((x - e0) / (e1 - e0), 0.0, 1.0)
     return t * t * (3.0 - 2.0 * t)
+
+
+def squircle_ellipsoid(
+    p: Array, centre: tuple[float, float, float], radii: tuple[float, float, float], power: float
+) -> Array:
+    """Approximate distance to an ellipsoid whose x-y cross-section is a superellipse |x|^n + |y|^n = 1.
+
+    power > 2 squares off the outline seen from the front (a skull is fuller at the parietals and flatter
+    on top than an ellipsoid) while the profile keeps its elliptic curve. The distance is k-1 over the
+    gradient of k, a first-order estimate that is good near the surface (where the mesher needs it).
+    """
+    q = (p - np.asarray(centre)) / np.asarray(radii)
+    ax, ay = np.abs(q[:, 0]) + 1e-9, np.abs(q[:, 1]) + 1e-9
+    s = ax**power + ay**power
+    a2 = s ** (2.0 / power)
+    k = np.sqrt(a2 + q[:, 2] ** 2) + 1e-12
+    common = s ** (2.0 / power - 1.0) / k
+    gx = common * ax ** (power - 1.0) / radii[0]
+    gy = common * ay ** (power - 1.0) / radii[1]
+    gz = q[:, 2] / (k * radii[2])
+    return (k - 1.0) / (np.sqrt(gx * gx + gy * gy + gz * gz) + 1e-12)

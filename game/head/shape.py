@@ -19,6 +19,8 @@ Vec = tuple[float, float, float]
 # Rays for the skin start at this point; every skin vertex is RAY_CENTRE + r * direction, which makes the
 # skin star-shaped about it (the validity checks rely on that: no fold can hide behind another).
 RAY_CENTRE = np.array([0.0, -1.5, -0.5])
+# z of the forehead's front at the widest part of the cranium (the skull is placed from it)
+SKULL_FRONT = 9.6
 
 
 @dataclass(frozen=True)
@@ -56,16 +58,16 @@ def anatomy(p: HeadParams) -> Anatomy:
         eye=eye,
         eye_radius=p.eye_size,
         lid_radius=p.eye_size + 0.28,
-        mouth=(0.0, mouth_y, 9.35 + 0.5 * (p.lip_fullness - 1.0)),
+        mouth=(0.0, mouth_y, 9.95 + 0.5 * (p.lip_fullness - 1.0)),
         mouth_half_width=p.mouth_width / 2.0,
         nose_tip=(0.0, tip_y, tip_z + 0.8),
         nasion=(0.0, 0.55, 8.5),
-        subnasale=(0.0, tip_y - 1.3 * p.nose_length, 9.15),
-        chin=(0.0, -10.4 * lf, 8.7 + p.chin_projection),
-        gonion=(p.jaw_width / 2.0, -8.2 * lf, 0.3),
-        tmj=(min(5.3, p.head_width * 0.345), -1.3, 0.4),
-        ear=(p.head_width * 0.47, -1.5, -1.2),
-        neck_centre_z=-1.3,
+        subnasale=(0.0, tip_y - 1.2 * p.nose_length, 9.6),
+        chin=(0.0, -10.4 * lf, 9.3 + p.chin_projection),
+        gonion=(p.jaw_width / 2.0, -8.2 * lf, 0.8),
+        tmj=(min(5.3, p.head_width * 0.345), -1.3, 0.9),
+        ear=(p.head_width * 0.47, -1.5, -0.6),
+        neck_centre_z=-0.9,
         neck_front_y=neck_front_y,
         neck_back_y=-8.6,
         neck_bottom_y=neck_front_y - p.neck_length,
@@ -85,7 +87,7 @@ class HeadField:
         half_x = p.head_width / 2.0 * max(1.0, p.forehead_width) + 3.5 * p.ear_size + 1.5
         top = p.crown_height + 2.0
         front = a.nose_tip[2] + 2.5
-        back = 8.9 - p.head_length - 2.5
+        back = SKULL_FRONT - p.head_length - 2.5
         bottom = a.neck_bottom_y - 4.0
         return np.array([-half_x, bottom, back]), np.array([half_x, top, front])
 
@@ -96,15 +98,17 @@ class HeadField:
 
     def lips(self, pts: Array) -> tuple[Array, Array]:
         """Distances to the upper and lower lip bodies (the texture paints the vermilion from these)."""
+        # both bodies end at the mouth corners (skin.CORNER_FRACTION of the half width): where they ran past
+        # them the valley between them read as a crease continuing the lip line onto the cheek
         p, a = self.params, self.a
         lf, lfull, hw = p.lower_face, p.lip_fullness, a.mouth_half_width
         mx, my, mz = a.mouth
         bend = self._bend(pts)
         upper = sdf.ellipsoid(
-            bend, (0.0, my + 0.42 * lf, mz - 0.62), (hw * 1.0, 0.6 * lfull, 0.78 + 0.2 * lfull)
+            bend, (0.0, my + 0.42 * lf, mz - 0.62), (hw * 0.97, 0.6 * lfull, 0.78 + 0.2 * lfull)
         )
         lower = sdf.ellipsoid(
-            bend, (0.0, my - 0.56 * lf, mz - 0.84), (hw * 0.9, 0.7 * lfull, 0.86 + 0.24 * lfull)
+            bend, (0.0, my - 0.56 * lf, mz - 0.84), (hw * 0.88, 0.7 * lfull, 0.86 + 0.24 * lfull)
         )
         return upper, lower
 
@@ -114,11 +118,18 @@ class HeadField:
         p, a = self.params, self.a
         nw = p.nose_width
         ty, tz = a.nose_tip[1], a.nose_tip[2] - 0.8
-        nos = np.array([0.52 * nw, ty - 0.62 * p.nose_length - 0.46, tz - 1.15])
+        nos = np.array([0.46 * nw, ty - 0.62 * p.nose_length - 0.4, tz - 1.25])
         u = (RAY_CENTRE - nos) / np.linalg.norm(RAY_CENTRE - nos)
         u[0] = 0.0
         nq = np.column_stack([(np.abs(pts[:, 0]) - nos[0]) * 1.45 + nos[0], pts[:, 1], pts[:, 2]])
-        return sdf.round_cone(nq, tuple(nos - 0.3 * u), tuple(nos + 0.6 * u), 0.24, 0.15)
+        return sdf.round_cone(nq, tuple(nos - 0.3 * u), tuple(nos + 0.6 * u), 0.19, 0.12)
+
+    def lid_crease(self, m: Array) -> Array:
+        """Distance to the groove of the upper-lid crease (mirrored points; the texture shades it too)."""
+        ex, ey, ez = self.a.eye
+        rs = self.a.lid_radius
+        cy = ey + 0.62 * rs
+        return sdf.ellipsoid(m, (ex + 0.12, cy, ez + np.sqrt(rs * rs - (cy - ey) ** 2) + 0.12), (1.3, 0.1, 0.22))
 
     def __call__(self, pts: Array) -> Array:
         p, a = self.params, self.a
@@ -129,7 +140,7 @@ class HeadField:
         # Cranium: an ellipsoid whose front is widened/narrowed (forehead width) and sheared back above the
         # brows (forehead slope), so the forehead can be upright or sloping without moving the face.
         front = sdf.smoothstep(-3.0, 7.0, z)
-        cz = 8.9 - p.head_length / 2.0
+        cz = SKULL_FRONT - p.head_length / 2.0
         c = np.column_stack(
             [
                 x / (1.0 + (p.forehead_width - 1.0) * front),
@@ -139,7 +150,9 @@ class HeadField:
         )
         top = p.crown_height
         cy = 2.6  # widest at the parietals, well above the eyes (a lower centre gives an egg-shaped head)
-        d = sdf.ellipsoid(c, (0.0, cy, cz), (p.head_width / 2.0, top - cy, p.head_length / 2.0))
+        # squared-off front outline: an ellipsoid's sides fall in too early above the temples and the head
+        # then reads as a narrow egg
+        d = sdf.squircle_ellipsoid(c, (0.0, cy, cz), (p.head_width / 2.0, top - cy, p.head_length / 2.0), 2.5)
 
         # Neck: an elliptic column, blended wide so nape and throat flow into skull and jaw.
         nz = a.neck_centre_z
@@ -149,12 +162,12 @@ class HeadField:
         neck = np.maximum(neck, y - 0.0)  # column ends inside the skull
         # sternocleidomastoids: from behind the ear down and forward to the sternum, a hint of the V
         scm_end = (0.13 * nr, a.neck_bottom_y + 0.5, nz + 0.16 * (a.neck_bottom_y + 12.0) + 0.8 * nr)
-        scm = sdf.round_cone(m, (0.42 * nr, -3.2, -2.4), scm_end, 1.05, 0.75)
+        scm = sdf.round_cone(m, (0.42 * nr, -3.2, -1.9), scm_end, 1.05, 0.75)
         neck = sdf.smin(neck, scm, 1.2)
         d = sdf.smin(d, neck, 3.0)
 
         # Face mass below the brows and the mandible.
-        d = sdf.smin(d, sdf.ellipsoid(pts, (0.0, -3.0 * lf, 2.3), (6.4, 6.2 * lf, 6.4)), 1.8)
+        d = sdf.smin(d, sdf.ellipsoid(pts, (0.0, -3.0 * lf, 2.8), (6.4, 6.2 * lf, 6.4)), 1.8)
         gx, gy, gz = a.gonion
         chin_x = 1.6 * p.chin_width
         ment = (chin_x, a.chin[1] + 0.15 * lf, a.chin[2] - 2.0)
@@ -188,20 +201,20 @@ class HeadField:
         d = sdf.smin(d, sdf.round_cone(m, (4.7, -1.7, 5.0), (6.3, -1.4, 1.2), 0.55, 0.5), 1.4)
         cf = p.cheek_fullness
         d = sdf.smin(
-            d, sdf.ellipsoid(m, (3.0, -4.1 * lf, 5.6 + 0.4 * (cf - 1.0)), (2.3, 2.5 * lf, 2.3 * cf)), 2.6
+            d, sdf.ellipsoid(m, (3.0, -4.1 * lf, 5.9 + 0.4 * (cf - 1.0)), (2.3, 2.5 * lf, 2.3 * cf)), 2.6
         )
 
         # Temples: a shallow hollow behind the outer brow.
         d = sdf.ssub(
-            d, sdf.ellipsoid(m, (p.head_width * 0.5 * p.forehead_width - 0.2, 1.6, 4.0), (0.9, 1.9, 2.0)), 1.4
+            d, sdf.ellipsoid(m, (p.head_width * 0.5 * p.forehead_width - 0.2, 1.6, 4.4), (0.9, 1.9, 2.0)), 1.4
         )
 
         # Brow ridge and glabella above the eyes.
         ex, ey, ez = a.eye
         br = p.brow_ridge
-        brow = sdf.ellipsoid(m, (ex - 0.35, 1.55, ez + 0.5 + 0.3 * br), (2.2, 0.85, 1.5))
+        brow = sdf.ellipsoid(m, (ex - 0.35, 1.55, ez + 0.75 + 0.3 * br), (2.2, 0.85, 1.5))
         d = sdf.smin(d, brow, 1.0)
-        d = sdf.smin(d, sdf.ellipsoid(pts, (0.0, 1.3, 8.2 + 0.25 * br), (1.6, 1.1, 0.9)), 1.0)
+        d = sdf.smin(d, sdf.ellipsoid(pts, (0.0, 1.3, 8.55 + 0.25 * br), (1.6, 1.1, 0.9)), 1.0)
 
         # Eye sockets, then the lid shell: a sphere around the eyeball so a rotation about the eye centre
         # slides the lids over the eye.
@@ -210,6 +223,9 @@ class HeadField:
         d = sdf.smin(d, sdf.sphere(m, np.array(a.eye), a.lid_radius), 0.75)
         d = sdf.smin(d, sdf.ellipsoid(m, (ex + 0.1, ey - 1.4, ez + 0.45), (1.6, 0.7, 0.8)), 0.8)
         d = sdf.smin(d, sdf.ellipsoid(m, (ex + 0.05, ey + 1.0, ez + 0.55), (1.6, 0.45, 0.85)), 0.6)
+        # upper-lid crease: a soft groove where the lid skin folds under the brow fat (without it the lid is
+        # one smooth ring around the eye and the eye stares)
+        d = sdf.ssub(d, self.lid_crease(m), 0.22)
 
         # Nose: a narrow bridge widening to the tip, a two-lobed tip, alar wings set off from the cheek by
         # their crease, a columella, and nostrils carved as real openings.
@@ -229,14 +245,13 @@ class HeadField:
             0.75,
         )
         d = sdf.smin(d, bridge, 1.0)
-        d = sdf.smin(d, sdf.ellipsoid(m, (0.28, ty, tz - 0.05), (0.62, 0.66, 0.72)), 0.5)
+        d = sdf.smin(d, sdf.ellipsoid(m, (0.28, ty + 0.12, tz - 0.05), (0.62, 0.62, 0.72)), 0.5)
         alar_y = ty - 0.62 * p.nose_length
         ala_c = (1.05 * nw, alar_y, tz - 1.3)
         d = sdf.smin(d, sdf.ellipsoid(m, ala_c, (0.55 * nw, 0.5, 0.72)), 0.7)
         d = sdf.smin(d, sdf.ellipsoid(pts, (0.0, alar_y - 0.05, tz - 1.55), (1.0 * nw, 0.45, 1.1)), 0.6)
-        # alar-facial groove around the back of each wing (shallow: the rays cannot see under an overhang,
-        # a deep groove turns into slivers; the crease above the wing is left to the texture for the same reason)
-        d = sdf.ssub(d, sdf.ellipsoid(m, (1.68 * nw, alar_y + 0.05, tz - 1.8), (0.16, 0.6, 0.5)), 0.45)
+        # (no carved alar-facial groove: the rays cannot see under the wing's overhang, so any groove there
+        # meshed as stretched slivers on top of the wing; the texture shades the crease instead)
         # nostrils: teardrop cavities pointing along the rays toward RAY_CENTRE, so the star-shaped skin can
         # follow them in (the rays see the nose's underside from below and front)
         d = sdf.ssub(d, self.nostrils(pts), 0.12)

@@ -33,6 +33,9 @@ MOUTH_RING_STEPS = np.array(
 )
 MOUTH_TUCK = (1.0, 0.78, 0.5, 0.24, 0.08)
 MOUTH_DEPTH = 1.0  # how far the lip margin rolls into the mouth (cm along its ray)
+# the opening's corners, as a fraction of mouth_half_width: at the lip bodies' ends, so no slit of the opening
+# shows past the vermilion
+CORNER_FRACTION = 0.95
 
 
 @dataclass
@@ -141,7 +144,8 @@ def _mouth_spec(an: Anatomy, n: int) -> _RingSpec:
     t = np.linspace(0.0, 2.0 * np.pi, n, endpoint=False)
     zp = mz + 0.4
     centre = _to_plane(np.array([[0.0, my, mz]]), zp)[0]
-    corner = _to_plane(np.array([[hw, my + 0.05, mz - 0.16 * 2.5**2 - 0.05]]), zp)[0]
+    cx = CORNER_FRACTION * hw
+    corner = _to_plane(np.array([[cx, my + 0.05, mz - 0.16 * cx**2 * (2.5 / hw) ** 2 - 0.05]]), zp)[0]
     a0 = corner[0] - centre[0]
     bend = (corner[1] - centre[1]) / a0**2
     lf = an.p.lower_face
@@ -357,7 +361,7 @@ def build_skin(params: HeadParams, detail: Detail | None = None) -> tuple[Skin, 
                     target = np.minimum(target, r - 0.04)
                 else:
                     # shallower toward the corners: a full-depth fold there reads as a cut past the lips
-                    target = r - MOUTH_DEPTH * (1.0 - 0.75 * np.abs(np.cos(sp.t)) ** 6)
+                    target = r - MOUTH_DEPTH * (1.0 - 0.92 * np.abs(np.cos(sp.t)) ** 4)
                 r = r - tuck_table[k] * (r - target)
             rows[k] = add(d, RAY_CENTRE + r[:, None] * d)
         ring_idx[sp.name] = rows

@@ -102,9 +102,14 @@ def skin_textures(
 
     # lips: vermilion from the lip bodies; the rolled-in margins darker
     upper, lower = fld.lips(flat)
-    lipd = np.minimum(upper, lower).reshape(shape)
     hw = an.mouth_half_width
-    corners = np.clip((hw * 1.02 - np.abs(P[..., 0])) / 0.35, 0.0, 1.0)  # vermilion ends at the corners
+    # Cupid's bow: the upper vermilion border rises to two peaks either side of the philtrum and dips at
+    # the middle (the lip body alone gives a flat arc)
+    ax = np.abs(flat[:, 0])
+    top = np.clip((flat[:, 1] - (my + 0.3)) / 0.3, 0.0, 1.0)
+    bow = 0.13 * np.exp(-(((ax - 0.5) / 0.38) ** 2)) - 0.1 * np.exp(-((ax / 0.2) ** 2))
+    lipd = np.minimum(upper - top * bow, lower).reshape(shape)
+    corners = np.clip((hw * 0.98 - np.abs(P[..., 0])) / 0.35, 0.0, 1.0)  # vermilion ends at the corners
     lip = np.clip((0.1 - lipd) / 0.14, 0.0, 1.0) * (P[..., 2] > mz - 2.5) * corners
     lip = ndimage.gaussian_filter(lip, 1.0, mode="nearest")
     col = _mix(col, (0.7, 0.34, 0.33), 0.75 * lip * (0.92 + 0.08 * fine))
@@ -121,7 +126,10 @@ def skin_textures(
     nw = an.p.nose_width
     alar_y = ty - 0.62 * an.p.nose_length
     crease = _gauss(mirror, (1.6 * nw, alar_y + 0.1, tz - 2.4), (0.25, 0.55, 0.6))
-    col *= (1.0 - 0.12 * crease)[..., None]
+    col *= (1.0 - 0.22 * crease)[..., None]
+    # shade in the upper-lid crease (the groove alone is shallow at this mesh density)
+    lid_fold = np.exp(-((fld.lid_crease(mirror.reshape(-1, 3)).reshape(shape) / 0.1) ** 2))
+    col *= (1.0 - 0.18 * lid_fold)[..., None]
 
     col *= (1.0 + 0.02 * pores * detail)[..., None]
     diffuse = Image.fromarray(np.clip(col * 255.0 + 0.5, 0, 255).astype(np.uint8), "RGB")

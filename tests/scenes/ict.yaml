@@ -124,24 +124,28 @@ muscles:
     slide: true
   - name: orbicularis_oculi_R
     type: sphincter
-    center: {at: eye_R_center, offset: [-1.79, 0.41, -0.67]}
-    width: 6.14
-    height: 14
-    depth: 4
-    inner: 0.34
+    center: {at: eye_R_center, offset: [-1.93, 0.07, -0.25]}
+    width: 8.9
+    height: 22.09
+    depth: 4.46
+    inner: 0
     strength: 0.45
-    protrude: 0.23
-    sector: [209.64, 303.99]
+    protrude: 0.35
+    sector: [148.84, 335.51]
+    sideways: 0.05
+    profile: smooth
   - name: orbicularis_oculi_L
     type: sphincter
-    center: {at: eye_L_center, offset: [1.79, 0.41, -0.67]}
-    width: 6.14
-    height: 14
-    depth: 4
-    inner: 0.34
+    center: {at: eye_L_center, offset: [1.93, 0.07, -0.25]}
+    width: 8.9
+    height: 22.09
+    depth: 4.46
+    inner: 0
     strength: 0.45
-    protrude: 0.23
-    sector: [-123.99, -29.64]
+    protrude: 0.35
+    sector: [-155.51, 31.16]
+    sideways: 0.05
+    profile: smooth
   - name: levator_nasi_R
     type: linear
     attachment: {at: eye_R_inner, offset: [-0.03, 4.27, 3.17]}
@@ -158,16 +162,20 @@ muscles:
     slide: true
   - name: levator_labii_R
     type: linear
-    attachment: {at: eye_R_center, offset: [0.01, 1.11, 2.25]}
-    insertion: {at: upper_lip_center, offset: [-2.64, 1.04, -1.56]}
-    angle: 31.87
+    attachment: {at: eye_R_center, offset: [0, -1.1, 1.3]}
+    insertion: {at: upper_lip_center, offset: [-2.01, 0.37, -0.77]}
+    angle: 24.5
+    falloff_start: 4.87
+    falloff_end: 6.76
     strength: 0.11
     slide: true
   - name: levator_labii_L
     type: linear
-    attachment: {at: eye_L_center, offset: [-0.01, 1.11, 2.25]}
-    insertion: {at: upper_lip_center, offset: [2.64, 1.04, -1.56]}
-    angle: 31.87
+    attachment: {at: eye_L_center, offset: [-0, -1.1, 1.3]}
+    insertion: {at: upper_lip_center, offset: [2.01, 0.37, -0.77]}
+    angle: 24.5
+    falloff_start: 4.87
+    falloff_end: 6.76
     strength: 0.11
     slide: true
   - name: zygomatic_minor_R
@@ -236,16 +244,20 @@ muscles:
     slide: true
   - name: depressor_labii_R
     type: linear
-    attachment: {at: chin, offset: [-1.22, -0.94, -2.4]}
-    insertion: {at: lower_lip_center, offset: [-1.68, -2.65, 0.59]}
-    angle: 54.76
+    attachment: {at: chin, offset: [-1.79, -1.78, -2.47]}
+    insertion: {at: lower_lip_center, offset: [-0.86, 0.07, -0.34]}
+    angle: 23.85
+    falloff_start: 3.64
+    falloff_end: 7.32
     strength: 0.16
     slide: true
   - name: depressor_labii_L
     type: linear
-    attachment: {at: chin, offset: [1.22, -0.94, -2.4]}
-    insertion: {at: lower_lip_center, offset: [1.68, -2.65, 0.59]}
-    angle: 54.76
+    attachment: {at: chin, offset: [1.79, -1.78, -2.47]}
+    insertion: {at: lower_lip_center, offset: [0.86, 0.07, -0.34]}
+    angle: 23.85
+    falloff_start: 3.64
+    falloff_end: 7.32
     strength: 0.16
     slide: true
   - name: lid_upper_R
@@ -278,11 +290,13 @@ muscles:
     lid: lid_R_lower
     closed_at: {at: lid_R_upper, offset: [0, -0.1, 0]}
     radius: eye_radius
-    overshoot: 0.7
-    margin: 12.05
-    hold: 0
-    reach: 68.92
-    shell: 2.24
+    overshoot: 1.2
+    margin: 40
+    hold: 0.15
+    reach: 120
+    shell: 2.26
+    width: 2.36
+    axis: [1, -0.441, -0.063]
     objects: [M_Face, M_EyeLashes]
   - name: lid_lower_L
     type: eyelid
@@ -290,11 +304,13 @@ muscles:
     lid: lid_L_lower
     closed_at: {at: lid_L_upper, offset: [-0, -0.1, 0]}
     radius: eye_radius
-    overshoot: 0.7
-    margin: 12.05
-    hold: 0
-    reach: 68.92
-    shell: 2.24
+    overshoot: 1.2
+    margin: 40
+    hold: 0.15
+    reach: 120
+    shell: 2.26
+    width: 2.36
+    axis: [1, 0.441, 0.063]
     objects: [M_Face, M_EyeLashes]
   - name: procerus
     type: linear
@@ -304,12 +320,17 @@ muscles:
     strength: 0.12
     slide: true
   - name: mentalis
-    type: linear
-    attachment: {at: lower_lip_center, offset: [0.11, 7.95, 5.25]}
-    insertion: {at: chin, offset: [0.14, 0.47, 9.69]}
-    angle: 65.13
-    strength: 0.22
-    slide: true
+    type: sphincter
+    center: mouth_center
+    width: 12
+    height: 11.97
+    depth: 6
+    inner: 0
+    strength: 0.9
+    protrude: 0.57
+    sector: [180, 360]
+    sideways: 0
+    profile: smooth
   - name: orbicularis_oris
     type: sphincter
     center: mouth_center
