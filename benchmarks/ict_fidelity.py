@@ -172,9 +172,10 @@ them). Where the search was bounded to anatomical regions the muscle sits where 
 
 Still off-anatomy from the earlier search (left as they were, since their AUs meet the goal): the
 `corrugator` attachments lie 5–7 cm in front of the face (glabella + (±4.3, −6.8, 7.2) cm) and the
-`levator_nasi` attachments about 2 cm in front of the forehead skin above the inner canthus. They work as direction fields (the skin moves toward a point), not as muscles with bone
-origins. The MakeHuman scene (tests/scenes/makehuman.yaml) places its corrugator and levator_nasi on the bone
-(glabella, frontal process of the maxilla) instead, tuned by eye rather than against ARKit.
+`levator_nasi` attachments about 2 cm in front of the forehead skin above the inner canthus. They work as
+direction fields (the skin moves toward a point), not as muscles with bone origins. The MakeHuman scene
+(tests/scenes/makehuman.yaml) places its corrugator and levator_nasi on the bone (glabella, frontal process
+of the maxilla) instead, tuned by eye rather than against ARKit.
 
 Below the goal: `AU6` (0.796; a sphincter cannot also make ARKit's slight brow lowering across the forehead
 and the motion near the lip corner) and `AU16` (0.769; mouthLowerDown also moves the upper lip and the chin

@@ -10,8 +10,8 @@ mesh:
   select: [skin]
 landmarks: head/landmarks.yaml
 camera:
-  distance: 1.35
-  target: {at: nasion, offset: [0, -2.5, -8]}
+  distance: 1.45
+  target: {at: nasion, offset: [0, -1.5, -8]}
 
 zones:
   # Thesis rectangles: the top edge stays, the brow below it follows up/down (Q/A, W/S, E/D).
@@ -69,7 +69,12 @@ zones:
 
 # --- muscles, action units and expressions (issue 4) ---
 # The standard rig (python -m benchmarks.muscle_rig --scale 1 --lids skin --eyes 'eye_R;eye_L'
-# --jaw-rigid mouth --alias ...), tuned on ICT-FaceKit and placed by this head's landmarks.
+# --jaw-rigid mouth --alias eye_R_inner=eye_R_inner_corner,eye_L_inner=eye_L_inner_corner,jaw_hinge=jaw_pivot_R),
+# tuned on ICT-FaceKit and placed by this head's landmarks, then hand-tuned for this head as
+# tests/scenes/makehuman.yaml was: corrugator attached on the bone below the glabella with procerus stronger;
+# levator_nasi ends (falloff_end) short of the nostril rim and levator_labii weaker, so the nostrils do not open
+# into holes; zygomatic_major with a longer falloff; 'edge: smooth' on the lower-face linear muscles so their
+# cones leave no shading seam; less lower-lid overshoot; jaw blend [-0.7, 3].
 action_units: facs.yaml
 expressions: facs.yaml
 muscles:
@@ -115,66 +120,82 @@ muscles:
     slide: true
   - name: corrugator_R
     type: linear
-    attachment: {at: glabella, offset: [4.32, -6.8, 7.24]}
-    insertion: {at: brow_R_mid, offset: [-3.07, 0.51, 7.73]}
-    angle: 43.35
-    strength: 0.11
+    attachment: {at: glabella, offset: [-0.8, -0.7, -0.6]}
+    insertion: {at: brow_R_mid, offset: [0, 0.3, 0]}
+    angle: 60
+    strength: 0.35
     slide: true
   - name: corrugator_L
     type: linear
-    attachment: {at: glabella, offset: [-4.32, -6.8, 7.24]}
-    insertion: {at: brow_L_mid, offset: [3.07, 0.51, 7.73]}
-    angle: 43.35
-    strength: 0.11
+    attachment: {at: glabella, offset: [0.8, -0.7, -0.6]}
+    insertion: {at: brow_L_mid, offset: [0, 0.3, 0]}
+    angle: 60
+    strength: 0.35
     slide: true
   - name: orbicularis_oculi_R
     type: sphincter
-    center: {at: eye_R_center, offset: [-1.79, 0.41, -0.67]}
-    width: 6.14
-    height: 14
-    depth: 4
-    inner: 0.34
+    center: {at: eye_R_center, offset: [-1.93, 0.07, -0.25]}
+    width: 8.9
+    height: 22.09
+    depth: 4.46
+    inner: 0
     strength: 0.45
-    protrude: 0.23
-    sector: [209.64, 303.99]
+    protrude: 0.35
+    sector: [148.84, 335.51]
+    sideways: 0.05
+    profile: smooth
   - name: orbicularis_oculi_L
     type: sphincter
-    center: {at: eye_L_center, offset: [1.79, 0.41, -0.67]}
-    width: 6.14
-    height: 14
-    depth: 4
-    inner: 0.34
+    center: {at: eye_L_center, offset: [1.93, 0.07, -0.25]}
+    width: 8.9
+    height: 22.09
+    depth: 4.46
+    inner: 0
     strength: 0.45
-    protrude: 0.23
-    sector: [-123.99, -29.64]
+    protrude: 0.35
+    sector: [-155.51, 31.16]
+    sideways: 0.05
+    profile: smooth
   - name: levator_nasi_R
     type: linear
-    attachment: {at: eye_R_inner_corner, offset: [-0.03, 4.27, 3.17]}
-    insertion: {at: nostril_R, offset: [-2.34, 0.46, -0.24]}
-    angle: 29.39
-    strength: 0.11
+    attachment: {at: eye_R_inner_corner, offset: [0.3, 0.5, -0.2]}
+    insertion: {at: nostril_R, offset: [0, 0.2, 0]}
+    angle: 35
+    strength: 0.15
     slide: true
+    falloff_start: 4
+    falloff_end: 5.2
+    edge: smooth
   - name: levator_nasi_L
     type: linear
-    attachment: {at: eye_L_inner_corner, offset: [0.03, 4.27, 3.17]}
-    insertion: {at: nostril_L, offset: [2.34, 0.46, -0.24]}
-    angle: 29.39
-    strength: 0.11
+    attachment: {at: eye_L_inner_corner, offset: [-0.3, 0.5, -0.2]}
+    insertion: {at: nostril_L, offset: [0, 0.2, 0]}
+    angle: 35
+    strength: 0.15
     slide: true
+    falloff_start: 4
+    falloff_end: 5.2
+    edge: smooth
   - name: levator_labii_R
     type: linear
-    attachment: {at: eye_R_center, offset: [0.01, 1.11, 2.25]}
-    insertion: {at: upper_lip_center, offset: [-2.64, 1.04, -1.56]}
-    angle: 31.87
-    strength: 0.11
+    attachment: {at: eye_R_center, offset: [0, -1.1, 1.3]}
+    insertion: {at: upper_lip_center, offset: [-2.01, 0.37, -0.77]}
+    angle: 24.5
+    falloff_start: 4.6
+    falloff_end: 6.2
+    strength: 0.07
     slide: true
+    edge: smooth
   - name: levator_labii_L
     type: linear
-    attachment: {at: eye_L_center, offset: [-0.01, 1.11, 2.25]}
-    insertion: {at: upper_lip_center, offset: [2.64, 1.04, -1.56]}
-    angle: 31.87
-    strength: 0.11
+    attachment: {at: eye_L_center, offset: [-0, -1.1, 1.3]}
+    insertion: {at: upper_lip_center, offset: [2.01, 0.37, -0.77]}
+    angle: 24.5
+    falloff_start: 4.6
+    falloff_end: 6.2
+    strength: 0.07
     slide: true
+    edge: smooth
   - name: zygomatic_minor_R
     type: linear
     attachment: {at: cheekbone_R, offset: [0, 0, -0.5]}
@@ -182,6 +203,7 @@ muscles:
     angle: 25
     strength: 0.12
     slide: true
+    edge: smooth
   - name: zygomatic_minor_L
     type: linear
     attachment: {at: cheekbone_L, offset: [-0, 0, -0.5]}
@@ -189,42 +211,51 @@ muscles:
     angle: 25
     strength: 0.12
     slide: true
+    edge: smooth
   - name: zygomatic_major_R
     type: linear
     attachment: {at: zygomatic_origin_R, offset: [-1.86, 2.19, -3.25]}
     insertion: {at: lip_corner_R, offset: [-0.71, 0.49, -1.39]}
     angle: 26.1
     strength: 0.19
+    falloff_end: 13
+    edge: smooth
   - name: zygomatic_major_L
     type: linear
     attachment: {at: zygomatic_origin_L, offset: [1.86, 2.19, -3.25]}
     insertion: {at: lip_corner_L, offset: [0.71, 0.49, -1.39]}
     angle: 26.1
     strength: 0.19
+    falloff_end: 13
+    edge: smooth
   - name: buccinator_R
     type: linear
     attachment: {at: lip_corner_R, offset: [-0.81, 2.04, -3.48]}
     insertion: {at: lip_corner_R, offset: [-0.04, -0.62, -0.18]}
     angle: 24.97
     strength: 0.19
+    edge: smooth
   - name: buccinator_L
     type: linear
     attachment: {at: lip_corner_L, offset: [0.81, 2.04, -3.48]}
     insertion: {at: lip_corner_L, offset: [0.04, -0.62, -0.18]}
     angle: 24.97
     strength: 0.19
+    edge: smooth
   - name: risorius_R
     type: linear
     attachment: {at: lip_corner_R, offset: [-5.2, -1.39, -4.49]}
     insertion: {at: lip_corner_R, offset: [-0.3, -0.17, -0.86]}
     angle: 19.9
     strength: 0.14
+    edge: smooth
   - name: risorius_L
     type: linear
     attachment: {at: lip_corner_L, offset: [5.2, -1.39, -4.49]}
     insertion: {at: lip_corner_L, offset: [0.3, -0.17, -0.86]}
     angle: 19.9
     strength: 0.14
+    edge: smooth
   - name: depressor_anguli_R
     type: linear
     attachment: {at: chin, offset: [-5.3, -2.17, -2.24]}
@@ -232,6 +263,7 @@ muscles:
     angle: 16.27
     strength: 0.07
     slide: true
+    edge: smooth
   - name: depressor_anguli_L
     type: linear
     attachment: {at: chin, offset: [5.3, -2.17, -2.24]}
@@ -239,18 +271,23 @@ muscles:
     angle: 16.27
     strength: 0.07
     slide: true
+    edge: smooth
   - name: depressor_labii_R
     type: linear
-    attachment: {at: chin, offset: [-1.22, -0.94, -2.4]}
-    insertion: {at: lower_lip_center, offset: [-1.68, -2.65, 0.59]}
-    angle: 54.76
+    attachment: {at: chin, offset: [-1.79, -1.78, -2.47]}
+    insertion: {at: lower_lip_center, offset: [-0.86, 0.07, -0.34]}
+    angle: 23.85
+    falloff_start: 3.64
+    falloff_end: 7.32
     strength: 0.16
     slide: true
   - name: depressor_labii_L
     type: linear
-    attachment: {at: chin, offset: [1.22, -0.94, -2.4]}
-    insertion: {at: lower_lip_center, offset: [1.68, -2.65, 0.59]}
-    angle: 54.76
+    attachment: {at: chin, offset: [1.79, -1.78, -2.47]}
+    insertion: {at: lower_lip_center, offset: [0.86, 0.07, -0.34]}
+    angle: 23.85
+    falloff_start: 3.64
+    falloff_end: 7.32
     strength: 0.16
     slide: true
   - name: lid_upper_R
@@ -283,11 +320,13 @@ muscles:
     lid: lid_R_lower
     closed_at: {at: lid_R_upper, offset: [0, -0.1, 0]}
     radius: eye_radius
-    overshoot: 0.7
-    margin: 12.05
-    hold: 0
-    reach: 68.92
-    shell: 2.24
+    overshoot: 0.8
+    margin: 40
+    hold: 0.15
+    reach: 120
+    shell: 2.26
+    width: 2.36
+    axis: [1, -0.441, -0.063]
     objects: [skin]
   - name: lid_lower_L
     type: eyelid
@@ -295,26 +334,33 @@ muscles:
     lid: lid_L_lower
     closed_at: {at: lid_L_upper, offset: [-0, -0.1, 0]}
     radius: eye_radius
-    overshoot: 0.7
-    margin: 12.05
-    hold: 0
-    reach: 68.92
-    shell: 2.24
+    overshoot: 0.8
+    margin: 40
+    hold: 0.15
+    reach: 120
+    shell: 2.26
+    width: 2.36
+    axis: [1, 0.441, 0.063]
     objects: [skin]
   - name: procerus
     type: linear
     attachment: {at: nose_bridge, offset: [0, -1.2, 0.2]}
     insertion: {at: glabella, offset: [0, 0.8, 0]}
     angle: 35
-    strength: 0.12
+    strength: 0.35
     slide: true
   - name: mentalis
-    type: linear
-    attachment: {at: lower_lip_center, offset: [0.11, 7.95, 5.25]}
-    insertion: {at: chin, offset: [0.14, 0.47, 9.69]}
-    angle: 65.13
-    strength: 0.22
-    slide: true
+    type: sphincter
+    center: mouth_center
+    width: 12
+    height: 11.97
+    depth: 6
+    inner: 0
+    strength: 0.9
+    protrude: 0.57
+    sector: [180, 360]
+    sideways: 0
+    profile: smooth
   - name: orbicularis_oris
     type: sphincter
     center: mouth_center
@@ -338,7 +384,7 @@ muscles:
     pivot: jaw_pivot_R
     mouth: mouth_center
     angle: 25
-    blend: [-1, 6]
+    blend: [-0.7, 3]
     fade: [40, 75]
     rigid: [mouth]
   - name: gaze_yaw_R

@@ -21,9 +21,21 @@ from engine.schema import Field
 # --- kernels --------------------------------------------------------------------------------------------------
 
 
+def smoothstep(t: np.ndarray) -> np.ndarray:
+    """3t² − 2t³ on [0, 1] (clamped): 0 and 1 at the ends with zero slope there."""
+    t = np.clip(t, 0.0, 1.0)
+    return t * t * (3.0 - 2.0 * t)
+
+
 def waters_weights(points: np.ndarray, attachment: np.ndarray, insertion: np.ndarray, angle_deg: float,
-                   falloff_start: float, falloff_end: float) -> np.ndarray:
-    """δA·δR of eq. 1.9–1.10 per point: 0 outside the cone of half-angle β around A→I or beyond Rf."""
+                   falloff_start: float, falloff_end: float, smooth: bool = False) -> np.ndarray:
+    """δA·δR of eq. 1.9–1.10 per point: 0 outside the cone of half-angle β around A→I or beyond Rf.
+
+    The thesis' δA meets 0 at the cone's edge at a slope and δR meets 0 at Rf at a slope, so the displacement
+    has a kink there (a shading seam on the skin). ``smooth`` replaces δA by smoothstep(δA) and the outer
+    falloff by (1 + cos(u·π))/2, u = (|AV| − Rs)/(Rf − Rs): both reach 0 flat, and still equal 1 on the axis
+    at Rs.
+    """
     av = points - attachment
     dist = np.linalg.norm(av, axis=1)
     ai = insertion - attachment
@@ -32,22 +44,29 @@ def waters_weights(points: np.ndarray, attachment: np.ndarray, insertion: np.nda
     d_angle = np.where(cos_a > cos_b, (cos_a - cos_b) / (1.0 - cos_b), 0.0)
     rs, rf = falloff_start, falloff_end
     inner = np.cos((1.0 - dist / rs) * np.pi / 2.0)
-    outer = np.cos((dist - rs) / max(rf - rs, 1e-300) * np.pi / 2.0)
+    u = (dist - rs) / max(rf - rs, 1e-300)
+    if smooth:
+        d_angle = smoothstep(d_angle)
+        outer = 0.5 * (1.0 + np.cos(np.clip(u, 0.0, 1.0) * np.pi))
+    else:
+        outer = np.cos(u * np.pi / 2.0)
     d_radial = np.where(dist <= rs, inner, np.where(dist <= rf, outer, 0.0))
     return d_angle * np.clip(d_radial, 0.0, 1.0)
 
 
 def linear_delta(points: np.ndarray, attachment: np.ndarray, insertion: np.ndarray, angle_deg: float,
-                 falloff_start: float, falloff_end: float, strength: float = 1.0) -> np.ndarray:
+                 falloff_start: float, falloff_end: float, strength: float = 1.0,
+                 smooth: bool = False) -> np.ndarray:
     """Eq. 1.8 at Cf = 1: δV = −strength · δA · δR · (V − A); the thesis has strength 1 (V reaches A)."""
-    k = waters_weights(points, attachment, insertion, angle_deg, falloff_start, falloff_end)
+    k = waters_weights(points, attachment, insertion, angle_deg, falloff_start, falloff_end, smooth)
     return -strength * k[:, None] * (points - attachment)
 
 
 def bulge_delta(points: np.ndarray, normals: np.ndarray, attachment: np.ndarray, insertion: np.ndarray,
-                angle_deg: float, falloff_start: float, falloff_end: float, bulge: float) -> np.ndarray:
+                angle_deg: float, falloff_start: float, falloff_end: float, bulge: float,
+                smooth: bool = False) -> np.ndarray:
     """The belly thickening as it shortens: δV = bulge · δA · δR · N(V), along the vertex normal (mesh units)."""
-    k = waters_weights(points, attachment, insertion, angle_deg, falloff_start, falloff_end)
+    k = waters_weights(points, attachment, insertion, angle_deg, falloff_start, falloff_end, smooth)
     return bulge * k[:, None] * normals
 
 
@@ -154,10 +173,12 @@ def _linear(params: dict[str, Any], ctx: BuildContext) -> Basis:
     rs, rf = _falloff(params, ctx, length)
     index = ctx.candidates(params["objects"])
     points = ctx.mesh.rest[index]
-    delta = linear_delta(points, a, i, params["angle"], rs, rf, params["strength"])
+    smooth = params.get("edge") == "smooth"
+    delta = linear_delta(points, a, i, params["angle"], rs, rf, params["strength"], smooth)
     extra = None
     if params.get("bulge"):
-        extra = bulge_delta(points, ctx.mesh.normals[index], a, i, params["angle"], rs, rf, params["bulge"])
+        extra = bulge_delta(points, ctx.mesh.normals[index], a, i, params["angle"], rs, rf, params["bulge"],
+                            smooth)
     return _basis(params, ctx, index, delta, extra)
 
 
@@ -213,6 +234,9 @@ register(DeformerType(
      "falloff_end": Field("float", "Rf: distance from A where the effect ends (default 1.5·Rs)",
                           extra={"positive": True}),
      "bulge": BULGE,
+     "edge": Field("str", "how the weight reaches 0 at the cone's edge and at Rf: 'linear' (the thesis' δA and "
+                   "cosine falloff, meet 0 at a slope) or 'smooth' (smoothstep, meet 0 flat: no seam)",
+                   default="linear", extra={"choices": ("linear", "smooth")}),
      **CONE},
     _linear,
     "Waters linear muscle (eq. 1.8–1.10): vertices in the cone move toward the attachment.",

@@ -16,7 +16,7 @@ from engine.ecs import App, System
 from engine.errors import MimikaError
 from engine.scene import SceneSpec, build_deformer, load_scene_spec
 
-MESH_KEYS = ("obj_path", "up", "front", "draw", "select")
+MESH_KEYS = ("obj_path", "up", "front", "draw", "select", "double_sided")
 
 
 @dataclass

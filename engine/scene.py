@@ -43,6 +43,8 @@ MESH_FIELDS = {
     "units": Field("str", "length unit of the OBJ, for display only (e.g. cm, dm, m)", default="units"),
     "draw": Field("str_list", "objects to draw (default: every object no zone uses as corners)"),
     "select": Field("str_list", "objects zones select vertices from (default: the drawn objects)"),
+    "double_sided": Field("bool", "draw back faces too (for open or inconsistently wound meshes); off culls "
+                          "them, which halves the shading work", default=False),
 }
 
 CAMERA_FIELDS = {
@@ -100,6 +102,7 @@ class SceneSpec:
     units: str
     draw: list[str] | None
     select: list[str] | None
+    double_sided: bool
     lines: dict[str, int]
     landmarks: dict[str, Any]
     camera: CameraSpec
@@ -245,8 +248,8 @@ def load_scene_spec(path: Path | str, reserved_keys: dict[str, str] | None = Non
     facs = load_facs(top["action_units"], top["expressions"], path.parent, file, doc.key_lines, list(names))
     return SceneSpec(
         path=path, obj_path=obj_path, up=up, front=front, units=mesh["units"], draw=mesh["draw"],
-        select=mesh["select"], lines={"mesh": doc.line_of("mesh"), **{f"mesh.{k}": v for k, v in
-                                                                     doc["mesh"].key_lines.items()}},
+        select=mesh["select"], double_sided=mesh["double_sided"],
+        lines={"mesh": doc.line_of("mesh"), **{f"mesh.{k}": v for k, v in doc["mesh"].key_lines.items()}},
         landmarks=landmarks, camera=cam, deformers=deformers, systems=list(systems), raw=doc,
         facs=facs,
     )

@@ -56,6 +56,8 @@ class Editor:
         self.frame = 0
         self.last = time.perf_counter()
         self.fps = 0.0
+        self.fps_shown, self.fps_shown_at = 0.0, 0.0
+        self.steady_since: tuple[int, float] | None = None  # (frame, time) once start-up is over
         self.want_screenshot = False
         self.faces_file = faces_file
         self.preset_intensity = 1.0
@@ -70,6 +72,8 @@ class Editor:
         dt = min(now - self.last, 0.25)  # a stall (window drag, breakpoint) must not jump the face
         self.last = now
         self.fps = 0.9 * self.fps + 0.1 * (1.0 / dt) if dt > 0 else self.fps
+        if now - self.fps_shown_at > 0.5:  # the HUD relayouts its text on change: not every frame for a digit
+            self.fps_shown, self.fps_shown_at = self.fps, now
         self.viewport.width, self.viewport.height = self.window.get_framebuffer_size()
         gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, 0)
         gl.glViewport(0, 0, self.viewport.width, self.viewport.height)
@@ -85,11 +89,13 @@ class Editor:
         items = [(d.spec, contraction(d.spec.name).value) for d in deformers()]
         status = self.app.try_get(ReloadStatus)
         if self.hud.visible:
-            self.hud.update(hud_lines(items, self.fps, self.settings, self.app.messages,
+            self.hud.update(hud_lines(items, self.fps_shown, self.settings, self.app.messages,
                                       status.error if status else None, self.plugin_keys, self._presets(),
                                       self.preset_intensity))
         self.hud.draw()
         self.frame += 1
+        if self.frame == 30:
+            self.steady_since = (self.frame, time.perf_counter())
         if self.quit_after and self.frame == self.quit_after:
             self._close_soon()
 
@@ -203,8 +209,10 @@ class Editor:
     def run(self) -> int:
         start = time.perf_counter()
         self.pyglet.app.run(1 / 60)
-        elapsed = time.perf_counter() - start
-        print(f"frames: {self.frame}, mean fps: {self.frame / elapsed if elapsed > 0 else 0.0:.1f}")
+        end = time.perf_counter()
+        first, since = self.steady_since or (0, start)  # after the first 30 frames (shader JIT, first uploads)
+        frames, elapsed = self.frame - first, end - since
+        print(f"frames: {self.frame}, mean fps: {frames / elapsed if elapsed > 0 else 0.0:.1f}")
         return 0
 
 

@@ -50,6 +50,33 @@ def test_waters_weights_hand_computed():
     np.testing.assert_allclose(k, expect, atol=1e-12)
 
 
+def test_waters_weights_smooth_edge_hand_computed():
+    a, i = np.zeros(3), np.array([1.0, 0.0, 0.0])
+    c30 = math.cos(math.radians(30))
+    da = (c30 - R2) / (1 - R2)
+    pts = np.array([
+        [1.0, 0.0, 0.0],  # on the axis at Rs: smoothstep(1) = 1, δR = 1
+        [0.5, 0.0, 0.0],  # inside Rs: unchanged, cos(π/4)
+        [1.5, 0.0, 0.0],  # halfway from Rs to Rf: (1 + cos(π/2))/2 = 0.5
+        [1.75, 0.0, 0.0],  # three quarters: (1 + cos(3π/4))/2
+        [c30, 0.5, 0.0],  # 30° off the axis at |AV| = 1: smoothstep(δA) = 3δA² − 2δA³
+        [R2, R2, 0.0],  # exactly at β = 45°: 0
+        [2.5, 0.0, 0.0],  # beyond Rf
+    ])
+    k = waters_weights(pts, a, i, 45.0, 1.0, 2.0, smooth=True)
+    expect = [1.0, R2, 0.5, (1 - R2) / 2, 3 * da**2 - 2 * da**3, 0.0, 0.0]
+    np.testing.assert_allclose(k, expect, atol=1e-12)
+    # meets 0 flat: just inside the cone's edge the weight is second order in the angle (linear: first order)
+    eps = 1e-4
+    near = np.array([[math.cos(math.radians(45 - eps)), math.sin(math.radians(45 - eps)), 0.0]])
+    linear = waters_weights(near, a, i, 45.0, 1.0, 2.0)[0]
+    smooth = waters_weights(near, a, i, 45.0, 1.0, 2.0, smooth=True)[0]
+    assert 0.0 < linear < 1e-3 and smooth == pytest.approx(3 * linear**2 - 2 * linear**3, rel=1e-9)
+    # and the displacement is still a fixed vector per vertex (an ADD basis): linear in the strength
+    d1 = linear_delta(pts, a, i, 45.0, 1.0, 2.0, 0.2, smooth=True)
+    np.testing.assert_allclose(d1, -0.2 * np.asarray(expect)[:, None] * pts, atol=1e-12)
+
+
 def test_linear_delta_moves_toward_attachment():
     a, i = np.array([0.0, 2.0, 0.0]), np.array([0.0, 0.0, 0.0])
     pts = np.array([[0.0, 0.0, 0.0], [0.0, 1.0, 0.0]])
@@ -182,7 +209,7 @@ muscles:
   - {name: cheek, type: sphincter, center: mouth, width: 8, height: 6, depth: 3, sector: [180, 360], sideways: 0.1,
      profile: smooth, protrude: 0.3}
   - {name: bulgy, type: linear, attachment: [0, -4, 6], insertion: [0, -7, 8.5], angle: 50, strength: 0.3,
-     bulge: 0.4, slide: true}
+     bulge: 0.4, slide: true, edge: smooth}
   - {name: jaw, type: jaw, pivot: [0, 0, 0], mouth: mouth, angle: 20, rigid: [teeth], objects: [skin]}
   - {name: lid, type: eyelid, center: [-3, 3, 8.5], lid: [-3, 4.2, 9.4], closed_at: [-3, 2.0, 9.7],
      radius: eye_radius, objects: [skin]}

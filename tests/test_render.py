@@ -104,3 +104,20 @@ def test_zone_overlays_tint_their_regions(app_and_renderer):
     region = shown[rows, cols] - plain[rows, cols]
     # brow_R is the first zone: overlay colour (0.95, 0.35, 0.25) pushes red up relative to blue.
     assert (region[..., 0] - region[..., 2]).mean() > 15
+
+
+def test_selected_vertices_show_as_points_inside_the_zone(app_and_renderer):
+    """L in the editor: the zone in use shows its selected vertices (yellow points), and only there."""
+    from engine.components import RenderSettings
+
+    app, scene = app_and_renderer
+    settings = app.get(RenderSettings)
+    plain = render(app)
+    settings.highlight, settings.show_selection = "lip_corner_R", True
+    shown = render(app)
+    settings.highlight, settings.show_selection = None, False
+    yellow = (shown[..., 0] > 200) & (shown[..., 1] > 170) & (shown[..., 2] < 90) & (np.abs(shown - plain).max(2) > 40)
+    rows, cols = screen_box(app, scene, "lip_corner_R", margin=4)
+    inside = yellow[rows, cols].sum()
+    assert inside > 30
+    assert yellow.sum() == inside

@@ -34,6 +34,7 @@ def capture(renderer: Renderer, contractions: np.ndarray, rotations: np.ndarray,
         gl.glBindVertexArray(renderer.gpu.vao_for(program.id))
         gl.glDisable(gl.GL_DEPTH_TEST)
         gl.glDisable(gl.GL_BLEND)
+        gl.glPointSize(1.0)  # one pixel per vertex, whatever point size the last draw left behind
         for normal in (False, True):
             target.bind()
             gl.glClearColor(0, 0, 0, 0)

@@ -77,7 +77,7 @@ def add_gl_systems(app: App) -> Renderer:
     """Create the renderer for the app's scene and add the GL systems; needs a current GL context."""
     scene = app.get(SceneState).scene
     known = len(scene.warnings)
-    renderer = Renderer(scene.mesh, scene.warnings)
+    renderer = Renderer(scene.mesh, scene.warnings, double_sided=scene.spec.double_sided)
     for warning in scene.warnings[known:]:  # textures that exist but cannot be read: say so, on stderr and HUD
         app.report(f"warning: {warning}")
     app.add_system(DeformationSystem(renderer))
