@@ -211,6 +211,8 @@ class Editor:
         self.pyglet.app.run(1 / 60)
         end = time.perf_counter()
         first, since = self.steady_since or (0, start)  # after the first 30 frames (shader JIT, first uploads)
+        if self.frame - first < 10:  # too short a run to leave the start-up out
+            first, since = 0, start
         frames, elapsed = self.frame - first, end - since
         print(f"frames: {self.frame}, mean fps: {frames / elapsed if elapsed > 0 else 0.0:.1f}")
         return 0

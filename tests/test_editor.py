@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import os
 import shutil
 import subprocess
@@ -55,16 +56,31 @@ def wait_for(predicate, timeout: float, what: str, proc: subprocess.Popen | None
     pytest.fail(f"timed out waiting for {what}")
 
 
+@contextlib.contextmanager
+def editor_process(display: str, *args: str):
+    """``mimika edit ARGS`` on the virtual screen; killed on the way out if a test failed before Esc."""
+    env = {**os.environ, "DISPLAY": display, "PYTHONPATH": str(ROOT)}
+    env.pop("PYGLET_HEADLESS", None)
+    proc = subprocess.Popen([sys.executable, "-m", "game", "edit", *args], env=env, stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
+    try:
+        yield proc
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.communicate()
+
+
+def quit_editor(display: str, proc: subprocess.Popen) -> tuple[str, str]:
+    xdo(display, "key", "Escape")
+    return proc.communicate(timeout=30)
+
+
 def test_editor_keys_mouse_screenshots_and_quit(display, tmp_path):
     shots = tmp_path / "shots"
     faces = tmp_path / "faces.yaml"
-    env = {**os.environ, "DISPLAY": display, "PYTHONPATH": str(ROOT)}
-    env.pop("PYGLET_HEADLESS", None)
-    proc = subprocess.Popen([sys.executable, "-m", "game", "edit", str(SCENES / "makehuman.yaml"), "--size",
-                             "640x480", "--screenshots", str(shots), "--faces", str(faces), "--no-plugins"],
-                            env=env, stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True)
-    try:
+    with editor_process(display, str(SCENES / "makehuman.yaml"), "--size", "640x480", "--screenshots",
+                        str(shots), "--faces", str(faces), "--no-plugins") as proc:
         def find_window():
             if proc.poll() is not None:
                 pytest.fail(f"the editor exited with {proc.returncode}: {proc.communicate()[1]}")
@@ -113,12 +129,7 @@ def test_editor_keys_mouse_screenshots_and_quit(display, tmp_path):
         wait_for(lambda: faces.exists(), 20, "the saved face", proc)
         xdo(display, "key", "c")
         time.sleep(0.3)
-        xdo(display, "key", "Escape")
-        out, err = proc.communicate(timeout=30)
-    finally:
-        if proc.poll() is None:
-            proc.kill()
-            proc.communicate()
+        out, err = quit_editor(display, proc)
     assert proc.returncode == 0, err
     assert "Traceback" not in err
     assert "mean fps" in out
@@ -134,11 +145,8 @@ def test_editing_the_yaml_of_a_running_editor_adds_a_zone(display, tmp_path):
     original = scene.read_text().replace("../../../shared", str(ROOT.parent / "shared"))
     scene.write_text(original)
     shots = tmp_path / "shots"
-    env = {**os.environ, "DISPLAY": display, "PYTHONPATH": str(ROOT)}
-    proc = subprocess.Popen([sys.executable, "-m", "game", "edit", str(scene), "--size", "480x480",
-                             "--screenshots", str(shots), "--no-plugins"], env=env, stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True)
-    try:
+    with editor_process(display, str(scene), "--size", "480x480", "--screenshots", str(shots),
+                        "--no-plugins") as proc:
         window = wait_for(lambda: xdo(display, "search", "--onlyvisible", "--name", "mimika").split(), 60,
                           "the editor window", proc)[0]
         xdo(display, "windowfocus", window)
@@ -161,10 +169,5 @@ def test_editing_the_yaml_of_a_running_editor_adds_a_zone(display, tmp_path):
         changed = np.nonzero(np.abs(after - before).max(axis=2) > 40)
         assert len(changed[0]) > 100, "the new zone's overlay must appear"
         assert changed[0].min() > 140, "only the chin area (below the eyes) may change"
-        xdo(display, "key", "Escape")
-        out, err = proc.communicate(timeout=30)
-    finally:
-        if proc.poll() is None:
-            proc.kill()
-            proc.communicate()
+        out, err = quit_editor(display, proc)
     assert "scene reloaded: chin" in err
