@@ -21,7 +21,7 @@ from pathlib import Path
 import numpy as np
 
 from benchmarks import synthetic
-from benchmarks.harness import Goal, Section, Stat, Table, ratio
+from benchmarks.harness import Goal, Section, Stat, Table, ratio, repeat
 from engine.deformers import BuildContext
 from engine.scene import build_deformer, load_scene_spec
 from engine.selection import select
@@ -107,8 +107,8 @@ def selection(size: int, runs: int, subset: int) -> dict:
     def vector_masks() -> list[np.ndarray]:
         return [select(shape, coords, corners) for shape, corners in zones]
 
-    masks = _timed(vector_masks, runs)
-    build = _timed(lambda: [build_deformer(d, ctx) for d in spec.deformers], runs)
+    masks = repeat(vector_masks, runs)
+    build = repeat(lambda: [build_deformer(d, ctx) for d in spec.deformers], runs)
     rng = np.random.default_rng(0)
     pick = rng.choice(len(coords), size=min(subset, len(coords)), replace=False)
     t0 = time.perf_counter()
@@ -119,16 +119,6 @@ def selection(size: int, runs: int, subset: int) -> dict:
     return {"size": len(mesh.rest), "masks": masks, "build": build, "loop_subset": len(pick),
             "loop_s": loop_s, "loop_extrapolated": loop_s * len(coords) / len(pick),
             "agree": bool(np.array_equal(loop, vec)), "selected": selected}
-
-
-def _timed(fn, runs: int) -> Stat:
-    fn()
-    out = []
-    for _ in range(runs):
-        t0 = time.perf_counter()
-        fn()
-        out.append(time.perf_counter() - t0)
-    return Stat(out)
 
 
 def run(quick: bool) -> Section:

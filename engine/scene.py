@@ -122,6 +122,7 @@ class Scene:
     mesh: MeshData
     bases: list[Basis]
     warnings: list[str]
+    context: BuildContext  # what the bases were built with; selection rebuilds with the same one
 
 
 def is_file(path: Path, folder: bool = False) -> bool:
@@ -289,11 +290,11 @@ def build_scene(spec: SceneSpec, obj: ObjData | None = None) -> Scene:
         raise SceneError("the drawn mesh has no extent: all its vertices are at the same point", obj.path)
     if spec.camera.target is not None:  # checked here so 'mimika check' reports it, not only the editor
         spec.camera.target.resolve(spec.landmarks, str(spec.path))
-    zone_objects = {name: obj.positions[part.corners_v and list(dict.fromkeys(part.corners_v))]
+    zone_objects = {name: obj.positions[list(dict.fromkeys(part.corners_v))]
                     for name, part in obj.parts.items() if name in zone_parts}
     ctx = BuildContext(mesh, spec.landmarks, str(spec.path), select, zone_objects)
     bases = [build_deformer(d, ctx) for d in spec.deformers]
-    return Scene(spec, obj, mesh, bases, list(obj.warnings))
+    return Scene(spec, obj, mesh, bases, list(obj.warnings), ctx)
 
 
 def build_deformer(spec: DeformerSpec, ctx: BuildContext) -> Basis:

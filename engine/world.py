@@ -19,7 +19,6 @@ from engine.components import (
     RenderSettings,
     SceneState,
 )
-from engine.deformers import BuildContext
 from engine.ecs import App
 from engine.errors import UsageError, did_you_mean
 from engine.scene import Scene
@@ -29,13 +28,7 @@ def populate(app: App, scene: Scene) -> None:
     app.activate()
     mesh = scene.mesh
     spec = scene.spec
-    select = spec.select if spec.select is not None else [g.part for g in mesh.groups]
-    ctx = BuildContext(mesh, spec.landmarks, str(spec.path), list(dict.fromkeys(select)))
-    zone_parts = {d.params.get("object") for d in spec.deformers if d.section == "zones"}
-    for name, part in scene.obj.parts.items():
-        if name in zone_parts:
-            ctx.zone_objects[name] = scene.obj.positions[list(dict.fromkeys(part.corners_v))]
-    app.insert(SceneState(scene, ctx))
+    app.insert(SceneState(scene, scene.context))
     app.insert(KeyState())
     app.insert(KeyEvents())
     app.insert(DeformState())
