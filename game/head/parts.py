@@ -128,7 +128,8 @@ def mouth_interior(an: Anatomy, skin: Skin) -> Part:
         base += len(p)
 
     # Teeth: two curved slabs following the dental arch just behind the lips.
-    front_z = float(rim[:, 2].max()) - 0.35
+    # behind the lip line's groove (full lips roll the rim forward, the teeth must not follow into the gap)
+    front_z = min(float(rim[:, 2].max()) - 0.35, mz - 1.25)
     for upper in (True, False):
         radius = 2.35 * hw / 2.5 if upper else 2.2 * hw / 2.5
         arc_c = np.array([0.0, 0.0, front_z - radius - (0.0 if upper else 0.12)])

@@ -21,6 +21,21 @@ def ellipsoid(p: Array, centre: tuple[float, float, float], radii: tuple[float, 
     return k0 * (k0 - 1.0) / k1
 
 
+def slot(p: Array, centre: tuple[float, float, float], half_x: float, half_z: float, half_y: float) -> Array:
+    """Distance to a thin elliptic disc lying in the x-z plane, rounded to half thickness half_y.
+
+    For grooves: a very flat `ellipsoid` underestimates the distance off its mid-plane so badly that a
+    subtracted one cuts far past its ends (the lip line ran ~1 cm onto the cheeks); here the in-plane
+    ellipse (moderately eccentric, where the estimate holds) and the thickness are measured separately.
+    """
+    q = (p - np.asarray(centre))[:, [0, 2]] / np.array([half_x, half_z])
+    k0 = np.sqrt(np.einsum("ij,ij->i", q, q))
+    q2 = q / np.array([half_x, half_z])
+    k1 = np.sqrt(np.einsum("ij,ij->i", q2, q2)) + 1e-12
+    rim = np.maximum(k0 * (k0 - 1.0) / k1, 0.0)
+    return np.hypot(rim, p[:, 1] - centre[1]) - half_y
+
+
 def sphere(p: Array, centre: Array | tuple[float, float, float], radius: float) -> Array:
     return np.linalg.norm(p - np.asarray(centre), axis=1) - radius
 

@@ -49,8 +49,8 @@ class Anatomy:
 def anatomy(p: HeadParams) -> Anatomy:
     lf = p.lower_face
     eye = (p.eye_separation / 2.0, 0.0, 7.25 - p.eye_depth - (p.eye_size - 1.2) * 0.6)
-    tip_z = 8.55 + 2.15 * p.nose_projection
-    tip_y = -4.2 * p.nose_length
+    tip_z = 9.0 + 2.15 * p.nose_projection
+    tip_y = -3.8 * p.nose_length
     mouth_y = -7.35 * lf
     neck_front_y = -12.2 * lf
     return Anatomy(
@@ -58,12 +58,12 @@ def anatomy(p: HeadParams) -> Anatomy:
         eye=eye,
         eye_radius=p.eye_size,
         lid_radius=p.eye_size + 0.28,
-        mouth=(0.0, mouth_y, 9.95 + 0.5 * (p.lip_fullness - 1.0)),
+        mouth=(0.0, mouth_y, 10.3 + 0.5 * (p.lip_fullness - 1.0)),
         mouth_half_width=p.mouth_width / 2.0,
         nose_tip=(0.0, tip_y, tip_z + 0.8),
         nasion=(0.0, 0.55, 8.5),
-        subnasale=(0.0, tip_y - 1.2 * p.nose_length, 9.6),
-        chin=(0.0, -10.4 * lf, 9.3 + p.chin_projection),
+        subnasale=(0.0, tip_y - 1.15 * p.nose_length, 10.2),
+        chin=(0.0, -10.4 * lf, 9.55 + p.chin_projection),
         gonion=(p.jaw_width / 2.0, -8.2 * lf, 0.8),
         tmj=(min(5.3, p.head_width * 0.345), -1.3, 0.9),
         ear=(p.head_width * 0.47, -1.5, -0.6),
@@ -105,10 +105,10 @@ class HeadField:
         mx, my, mz = a.mouth
         bend = self._bend(pts)
         upper = sdf.ellipsoid(
-            bend, (0.0, my + 0.42 * lf, mz - 0.62), (hw * 0.97, 0.6 * lfull, 0.78 + 0.2 * lfull)
+            bend, (0.0, my + 0.42 * lf, mz - 0.62), (hw * 0.97, 0.6 * lfull, 0.76 + 0.2 * lfull)
         )
         lower = sdf.ellipsoid(
-            bend, (0.0, my - 0.56 * lf, mz - 0.84), (hw * 0.88, 0.7 * lfull, 0.86 + 0.24 * lfull)
+            bend, (0.0, my - 0.56 * lf, mz - 0.86), (hw * 0.88, 0.7 * lfull, 0.84 + 0.22 * lfull)
         )
         return upper, lower
 
@@ -129,7 +129,7 @@ class HeadField:
         ex, ey, ez = self.a.eye
         rs = self.a.lid_radius
         cy = ey + 0.62 * rs
-        return sdf.ellipsoid(m, (ex + 0.12, cy, ez + np.sqrt(rs * rs - (cy - ey) ** 2) + 0.12), (1.3, 0.1, 0.22))
+        return sdf.slot(m, (ex + 0.12, cy, ez + np.sqrt(rs * rs - (cy - ey) ** 2) + 0.12), 1.3, 0.22, 0.1)
 
     def __call__(self, pts: Array) -> Array:
         p, a = self.params, self.a
@@ -167,11 +167,11 @@ class HeadField:
         d = sdf.smin(d, neck, 3.0)
 
         # Face mass below the brows and the mandible.
-        d = sdf.smin(d, sdf.ellipsoid(pts, (0.0, -3.0 * lf, 2.8), (6.4, 6.2 * lf, 6.4)), 1.8)
+        d = sdf.smin(d, sdf.ellipsoid(pts, (0.0, -3.0 * lf, 2.8), (6.75, 6.2 * lf, 6.4)), 1.8)
         gx, gy, gz = a.gonion
-        chin_x = 1.6 * p.chin_width
-        ment = (chin_x, a.chin[1] + 0.15 * lf, a.chin[2] - 2.0)
-        jaw = sdf.round_cone(m, (gx - 0.7, gy + 0.2, gz), ment, 1.0, 0.9)
+        chin_x = 2.1 * p.chin_width
+        ment = (chin_x, a.chin[1] + 0.2 * lf, a.chin[2] - 1.75)
+        jaw = sdf.round_cone(m, (gx - 0.7, gy + 0.2, gz), ment, 1.05, 1.15)
         ramus = sdf.round_cone(
             m, (gx - 0.8, gy + 0.4, gz), (a.tmj[0] - 0.6, a.tmj[1], a.tmj[2] + 0.3), 1.1, 0.9
         )
@@ -179,7 +179,7 @@ class HeadField:
         d = sdf.smin(
             d,
             sdf.ellipsoid(
-                pts, (0.0, a.chin[1] + 0.3 * lf, a.chin[2] - 1.7), (2.2 * p.chin_width, 1.45 * lf, 1.75)
+                pts, (0.0, a.chin[1] + 0.35 * lf, a.chin[2] - 1.7), (2.6 * p.chin_width, 1.5 * lf, 1.75)
             ),
             2.0,
         )
@@ -188,7 +188,7 @@ class HeadField:
         d = sdf.smin(
             d,
             sdf.ellipsoid(
-                pts, (0.0, my + 0.5 * lf, mz - 3.9), (3.3 * a.mouth_half_width / 2.5, 3.2 * lf, 3.5)
+                pts, (0.0, my + 0.3 * lf, mz - 3.85), (4.1 * a.mouth_half_width / 2.5, 3.3 * lf, 3.4)
             ),
             1.6,
         )
@@ -196,13 +196,16 @@ class HeadField:
         # Cheekbones (malar eminence) and soft cheeks.
         cb = p.cheekbones
         d = sdf.smin(
-            d, sdf.ellipsoid(m, (4.3, -1.75, 5.9 + 0.5 * (cb - 1.0)), (2.0, 1.2, 1.6)), 1.3 * cb + 0.4
+            d, sdf.ellipsoid(m, (4.55, -1.75, 5.75 + 0.5 * (cb - 1.0)), (2.0, 1.25, 1.6)), 1.3 * cb + 0.4
         )
-        d = sdf.smin(d, sdf.round_cone(m, (4.7, -1.7, 5.0), (6.3, -1.4, 1.2), 0.55, 0.5), 1.4)
+        d = sdf.smin(d, sdf.round_cone(m, (4.9, -1.7, 4.9), (6.55, -1.4, 1.2), 0.6, 0.5), 1.4)
         cf = p.cheek_fullness
         d = sdf.smin(
-            d, sdf.ellipsoid(m, (3.0, -4.1 * lf, 5.9 + 0.4 * (cf - 1.0)), (2.3, 2.5 * lf, 2.3 * cf)), 2.6
+            d, sdf.ellipsoid(m, (3.4, -4.3 * lf, 6.5 + 0.4 * (cf - 1.0)), (2.6, 2.7 * lf, 2.5 * cf)), 2.6
         )
+
+        # buccal fat: fills the hollow between cheekbone and jaw (without it the face reads gaunt)
+        d = sdf.smin(d, sdf.ellipsoid(m, (4.2, -5.6 * lf, 3.8), (1.7, 2.3 * lf, 2.6 * cf)), 2.0)
 
         # Temples: a shallow hollow behind the outer brow.
         d = sdf.ssub(
@@ -212,14 +215,14 @@ class HeadField:
         # Brow ridge and glabella above the eyes.
         ex, ey, ez = a.eye
         br = p.brow_ridge
-        brow = sdf.ellipsoid(m, (ex - 0.35, 1.55, ez + 0.75 + 0.3 * br), (2.2, 0.85, 1.5))
+        brow = sdf.ellipsoid(m, (ex - 0.35, 1.65, ez + 0.5 + 0.3 * br), (2.2, 0.85, 1.5))
         d = sdf.smin(d, brow, 1.0)
         d = sdf.smin(d, sdf.ellipsoid(pts, (0.0, 1.3, 8.55 + 0.25 * br), (1.6, 1.1, 0.9)), 1.0)
 
         # Eye sockets, then the lid shell: a sphere around the eyeball so a rotation about the eye centre
         # slides the lids over the eye.
         # (a shallow socket and a wide lid blend: a deep socket makes the lids read as rings)
-        d = sdf.ssub(d, sdf.ellipsoid(m, (ex + 0.05, ey + 0.25, ez + 1.6), (1.8, 1.2, 1.1)), 0.9)
+        d = sdf.ssub(d, sdf.ellipsoid(m, (ex + 0.05, ey + 0.25, ez + 1.45), (1.8, 1.2, 1.1)), 0.9)
         d = sdf.smin(d, sdf.sphere(m, np.array(a.eye), a.lid_radius), 0.75)
         d = sdf.smin(d, sdf.ellipsoid(m, (ex + 0.1, ey - 1.4, ez + 0.45), (1.6, 0.7, 0.8)), 0.8)
         d = sdf.smin(d, sdf.ellipsoid(m, (ex + 0.05, ey + 1.0, ez + 0.55), (1.6, 0.45, 0.85)), 0.6)
@@ -262,10 +265,10 @@ class HeadField:
         upper, lower = self.lips(pts)
         d = sdf.smin(d, upper, 0.4)
         d = sdf.smin(d, lower, 0.4)
-        d = sdf.ssub(d, sdf.ellipsoid(bend, (0.0, my, mz), (hw * 0.92, 0.1, 1.3)), 0.18)
+        d = sdf.ssub(d, sdf.slot(bend, (0.0, my, mz), hw * 0.92, 1.1, 0.1), 0.18)
         # philtrum groove and the fold between lower lip and chin
         d = sdf.ssub(d, sdf.ellipsoid(pts, (0.0, my + 1.25 * lf, mz - 0.1), (0.28, 0.6 * lf, 0.2)), 0.3)
-        d = sdf.ssub(d, sdf.ellipsoid(bend, (0.0, my - 1.45 * lf, mz - 0.35), (1.7, 0.35, 0.45)), 0.5)
+        d = sdf.ssub(d, sdf.ellipsoid(bend, (0.0, my - 1.5 * lf, mz - 0.6), (1.8, 0.5, 0.3)), 0.6)
 
         # Ears: a flattened shell tilted back, with the bowl (concha) pressed in.
         es = p.ear_size
@@ -284,7 +287,9 @@ class HeadField:
         helix = np.sqrt(rim_d**2 + (el[:, 0] - 0.42) ** 2) - 0.27 * es
         helix = np.maximum(helix, -(el[:, 1] + 1.4 * es) - 0.0)  # no rim along the lobe
         shell = sdf.smin(pinna, helix, 0.25)
-        d = sdf.smin(d, shell, 0.9)
+        # a wide blend: the rays from RAY_CENTRE meet the back rim edge-on, and a steep step there meshes as
+        # a jagged cliff; the ear then rises from the skull on a ramp behind (it cannot stand free anyway)
+        d = sdf.smin(d, shell, 1.7)
         # concha (the bowl at the canal), scapha (the groove inside the helix)
         d = sdf.ssub(d, sdf.ellipsoid(el, (0.72, -0.35 * es, 0.3 * es), (0.42, 0.95 * es, 0.65 * es)), 0.35)
         d = sdf.ssub(d, sdf.ellipsoid(el, (0.7, 1.35 * es, -0.15 * es), (0.2, 1.0 * es, 0.75 * es)), 0.25)

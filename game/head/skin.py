@@ -26,10 +26,12 @@ from game.head.shape import RAY_CENTRE, Anatomy, HeadField
 
 Array = np.ndarray
 
-EYE_RING_STEPS = np.array([0.0, 0.02, 0.05, 0.09, 0.14, 0.2, 0.27, 0.35, 0.44, 0.54, 0.65, 0.77, 0.89, 1.0])
+EYE_RING_STEPS = np.array(
+    [0.0, 0.02, 0.05, 0.09, 0.14, 0.2, 0.27, 0.35, 0.44, 0.54, 0.62, 0.7, 0.77, 0.84, 0.9, 0.95, 1.0]
+)
 EYE_TUCK = (1.0, 0.62, 0.24, 0.06)  # fraction of the pull toward the eyeball for the inner rings
 MOUTH_RING_STEPS = np.array(
-    [0.0, 0.015, 0.04, 0.075, 0.12, 0.17, 0.23, 0.3, 0.38, 0.47, 0.57, 0.68, 0.8, 0.9, 1.0]
+    [0.0, 0.015, 0.04, 0.075, 0.12, 0.17, 0.23, 0.29, 0.35, 0.41, 0.47, 0.53, 0.6, 0.68, 0.76, 0.84, 0.92, 1.0]
 )
 MOUTH_TUCK = (1.0, 0.78, 0.5, 0.24, 0.08)
 MOUTH_DEPTH = 1.0  # how far the lip margin rolls into the mouth (cm along its ray)
@@ -109,21 +111,26 @@ class _RingSpec:
         return ok & ((q[:, 0] / (a + margin)) ** 2 + (q[:, 1] / (b + margin)) ** 2 < 1.0)
 
 
-def _eye_spec(an: Anatomy, side: float, n: int) -> _RingSpec:
+def lid_margin(an: Anatomy, c: Array, s: Array) -> tuple[float, Array]:
+    """The lid margin in eye-local (lateral, up) coordinates at the angle (cos, sin) around the opening:
+    half the opening's width and the margin's height. An almond whose corners are pointed and whose outer
+    corner sits `canthal_tilt` higher than the inner one (the texture paints the lash line along it)."""
     p = an.p
-    ex, ey, ez = an.eye
-    t = np.linspace(0.0, 2.0 * np.pi, n, endpoint=False)
-    # Lid margin on the lid shell, in eye-local (lateral, up): an almond whose corners are pointed and whose
-    # outer corner sits `canthal_tilt` higher than the inner one.
     half_w = 1.28 * an.eye_radius / 1.2
     up = 0.47 * p.eye_opening  # the upper lid covers the top of the iris, as in a relaxed gaze
     down = 0.4 * p.eye_opening
-    c, s = np.cos(t), np.sin(t)
-    lat = half_w * c
     h = np.where(
         s > 0, up * s * np.abs(s) ** 0.35 * (1.0 - 0.12 * c), down * s * np.abs(s) ** 0.6 * (1.0 + 0.1 * c)
     )
-    h = h + 0.5 * p.canthal_tilt * c + 0.03
+    return half_w, h + 0.5 * p.canthal_tilt * c + 0.03
+
+
+def _eye_spec(an: Anatomy, side: float, n: int) -> _RingSpec:
+    ex, ey, ez = an.eye
+    t = np.linspace(0.0, 2.0 * np.pi, n, endpoint=False)
+    c, s = np.cos(t), np.sin(t)
+    half_w, h = lid_margin(an, c, s)
+    lat = half_w * c
     rs = an.lid_radius
     zl = np.sqrt(np.maximum(rs * rs - lat * lat - h * h, 0.05))
     margin = np.column_stack([ex + lat, ey + h, ez + zl])
@@ -152,7 +159,7 @@ def _mouth_spec(an: Anatomy, n: int) -> _RingSpec:
     gap = 0.09 * np.sin(t) * np.abs(np.sin(t)) ** 0.2 * (1.0 - np.cos(t) ** 2) ** 0.5
     ring0 = np.column_stack([a0 * np.cos(t), gap])
     return _BentRingSpec(
-        "mouth", zp, ring0, centre, (a0 + 1.35, 1.45 * lf, 1.55 * lf), MOUTH_RING_STEPS, t, 1.0, bend
+        "mouth", zp, ring0, centre, (a0 + 1.35, 1.45 * lf, 2.3 * lf), MOUTH_RING_STEPS, t, 1.0, bend
     )
 
 
@@ -221,7 +228,7 @@ def _dense_patches(an: Anatomy) -> list[tuple[Callable[[Array], Array], float]]:
         q = (RAY_CENTRE[1:] + t[:, None] * d[:, 1:] - ear_c) / ear_a
         return ok & (np.einsum("ij,ij->i", q, q) < 1.0)
 
-    return [(nose, 4.0), (ears, 2.5)]
+    return [(nose, 6.0), (ears, 4.0)]
 
 
 def _eyeball_hit(dirs: Array, centre: Array, radius: float) -> tuple[Array, Array]:
@@ -276,8 +283,8 @@ def build_skin(params: HeadParams, detail: Detail | None = None) -> tuple[Skin, 
     detail = detail or Detail()
     fld = HeadField(params)
     an = fld.a
-    n_eye = detail.count(72, 24)
-    n_mouth = detail.count(96, 32)
+    n_eye = detail.count(112, 24)
+    n_mouth = detail.count(144, 32)
     n_neck = detail.count(84, 24)
 
     specs = [_eye_spec(an, -1.0, n_eye), _eye_spec(an, 1.0, n_eye), _mouth_spec(an, n_mouth)]

@@ -13,7 +13,8 @@ from scipy import ndimage
 
 from game.head.noise import fractal
 from game.head.raster import rasterize
-from game.head.shape import HeadField
+from game.head.shape import RAY_CENTRE, HeadField
+from game.head.skin import lid_margin
 
 Array = np.ndarray
 SKIN_SIZE = 1024
@@ -120,8 +121,30 @@ def skin_textures(
     eye_d = np.linalg.norm(mirror - np.asarray(an.eye), axis=-1)
     margin = np.clip((an.lid_radius - 0.02 - eye_d) / 0.12, 0.0, 1.0)
     col = _mix(col, (0.78, 0.45, 0.45), 0.7 * margin)
-    nost = np.clip(-fld.nostrils(flat).reshape(shape) / 0.12, 0.0, 1.0)
-    col = _mix(col, (0.22, 0.1, 0.09), 0.9 * nost)
+    # the cavity's wall lies on the nostril shape's boundary (distance ~0), darkening deeper in
+    # The rays see the cavity's walls edge-on, so they get almost no texels: the darkness is painted over
+    # the cavity's footprint along the rays (what the eye sees when looking into the nostril from below).
+    ray = flat - RAY_CENTRE
+    ray /= np.linalg.norm(ray, axis=1, keepdims=True) + 1e-12
+    nd = np.min([fld.nostrils(flat - k * ray) for k in (0.0, 0.1, 0.25, 0.45)], axis=0).reshape(shape)
+    nost = np.clip((0.3 - nd) / 0.25, 0.0, 1.0) ** 1.5
+    col = _mix(col, (0.2, 0.09, 0.08), 0.95 * nost)
+    col = _mix(col, (0.08, 0.03, 0.03), 0.9 * np.clip(-nd / 0.15, 0.0, 1.0))
+    # lash lines: dark along the upper lid margin (lashes seen from the front), fainter along the lower one
+    lat = mirror[..., 0] - ex
+    half_w, _ = lid_margin(an, np.zeros(1), np.ones(1))
+    c = np.clip(lat / half_w, -1.0, 1.0)
+    sn = np.sqrt(1.0 - c * c)
+    _, h_up = lid_margin(an, c, sn)
+    _, h_low = lid_margin(an, c, -sn)
+    hy = P[..., 1] - ey
+    front = (P[..., 2] > ez) & (np.abs(lat) < half_w + 0.1)
+    taper = np.clip((half_w + 0.05 - np.abs(lat)) / 0.35, 0.0, 1.0)
+    lash_up = np.clip(1.0 - np.abs(hy - h_up - 0.02) / 0.07, 0.0, 1.0) * front * taper
+    lash_up = np.maximum(lash_up, margin * (hy > 0.1) * taper)
+    lash_low = np.clip(1.0 - np.abs(hy - h_low + 0.01) / 0.04, 0.0, 1.0) * front * taper
+    lashes = ndimage.gaussian_filter(np.maximum(lash_up, 0.45 * lash_low), 0.7, mode="nearest")
+    col = _mix(col, (0.13, 0.09, 0.08), 0.9 * lashes)
     # a little shade in the alar crease and the nasolabial fold
     nw = an.p.nose_width
     alar_y = ty - 0.62 * an.p.nose_length
@@ -161,12 +184,14 @@ def eye_texture(eye_radius: float, size: int = 256) -> Image.Image:
     r = 2.0 * np.hypot(dx, dy)  # 0 at the pupil, 1 at the back
     ang = np.arctan2(dy, dx)
     iris_r = np.arcsin(0.6 / eye_radius) / np.pi
-    pupil_r = np.arcsin(0.24 / eye_radius) / np.pi
+    pupil_r = np.arcsin(0.2 / eye_radius) / np.pi
     rng = np.random.default_rng(SEED + 10)
     streaks = ndimage.gaussian_filter1d(rng.standard_normal(720), 1.5, mode="wrap")
     st = np.interp(ang, np.linspace(-np.pi, np.pi, 720, endpoint=False), streaks, period=2 * np.pi)
     col = np.empty((size, size, 3))
-    col[...] = (0.93, 0.9, 0.87)
+    # sclera: off-white, greying toward the corners and the back (a pure white eye reads as staring)
+    col[...] = (0.88, 0.85, 0.81)
+    col *= (1.0 - 0.22 * np.clip((r - 0.18) / 0.35, 0.0, 1.0))[..., None]
     vein = np.clip((r - iris_r * 1.3) / 0.4, 0, 1) * np.clip(0.5 + 0.5 * st, 0, 1)
     col = _mix(col, (0.85, 0.6, 0.58), 0.35 * vein)
     t = np.clip((r - pupil_r) / (iris_r - pupil_r), 0.0, 1.0)
