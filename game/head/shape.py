@@ -105,10 +105,10 @@ class HeadField:
         mx, my, mz = a.mouth
         bend = self._bend(pts)
         upper = sdf.ellipsoid(
-            bend, (0.0, my + 0.42 * lf, mz - 0.62), (hw * 0.97, 0.6 * lfull, 0.76 + 0.2 * lfull)
+            bend, (0.0, my + 0.36 * lf, mz - 0.68), (hw * 0.97, 0.5 * lfull, 0.74 + 0.2 * lfull)
         )
         lower = sdf.ellipsoid(
-            bend, (0.0, my - 0.56 * lf, mz - 0.86), (hw * 0.88, 0.7 * lfull, 0.84 + 0.22 * lfull)
+            bend, (0.0, my - 0.5 * lf, mz - 0.9), (hw * 0.88, 0.58 * lfull, 0.82 + 0.22 * lfull)
         )
         return upper, lower
 
