@@ -146,6 +146,22 @@ def check_skin(skin_obj: head.obj_writer.ObjObject, eye_centres: list[np.ndarray
         assert np.linalg.norm(p - e, axis=1).min() > eye_radius + 0.02
 
 
+def check_ear(ear_obj: head.obj_writer.ObjObject, fld) -> None:
+    """An ear is a closed, consistently wound, outward-facing mesh whose front edge is sunk into the skull
+    (no gap at the root) while its back rim stands away from the head (the gap the skin cannot have)."""
+    p, f = ear_obj.positions, ear_obj.faces
+    assert boundary_loops(f) == [], f"{ear_obj.name} has holes"
+    vol = np.einsum("ij,ij->i", p[f[:, 0]], np.cross(p[f[:, 1]], p[f[:, 2]])).sum() / 6.0
+    assert vol > 0.5, f"{ear_obj.name} faces inward or is flat ({vol:.3f} cm^3)"
+    a, b, c = (p[f[:, k]] for k in range(3))
+    assert (0.5 * np.linalg.norm(np.cross(b - a, c - a), axis=1)).min() > 1e-9, "degenerate ear triangle"
+    skin_d = fld(p)
+    assert (skin_d < -0.05).any(), f"{ear_obj.name} is not set into the skull"
+    assert (skin_d > 0.3).mean() > 0.5, f"{ear_obj.name} is mostly buried"
+    outward = np.abs(p[:, 0])
+    assert outward.max() - outward.min() > 1.0, f"{ear_obj.name} does not stand out from the head"
+
+
 def eye_centres(asset_or_field) -> list[np.ndarray]:
     ex, ey, ez = asset_or_field.a.eye
     return [np.array([ex, ey, ez]), np.array([-ex, ey, ez])]
@@ -166,15 +182,15 @@ def test_default_params_file_matches_defaults() -> None:
 
 
 def test_data_size_is_modest() -> None:
-    assert sum(p.stat().st_size for p in DATA.iterdir()) < 8.5e6
+    assert sum(p.stat().st_size for p in DATA.iterdir()) < 9.0e6  # ~8.6 MB with the ear parts
 
 
 def test_obj_structure() -> None:
     text = (DATA / "head.obj").read_text()
     objects = [line.split()[1] for line in text.splitlines() if line.startswith("o ")]
-    assert objects == ["skin", "eye_L", "eye_R", "mouth"]
+    assert objects == ["skin", "eye_L", "eye_R", "mouth", "ear_R", "ear_L"]
     mats = [line.split()[1] for line in text.splitlines() if line.startswith("usemtl ")]
-    assert mats == ["skin", "eye", "eye", "mouth"]
+    assert mats == ["skin", "eye", "eye", "mouth", "ear", "ear"]
     faces = [line for line in text.splitlines() if line.startswith("f ")]
     assert all(len(line.split()) == 4 for line in faces), "triangles only"
     mtl = (DATA / "head.mtl").read_text()
@@ -219,6 +235,14 @@ def test_eyes_sit_in_their_openings(asset: head.HeadAsset) -> None:
         assert np.allclose(eye.positions.mean(axis=0), centre, atol=1e-6)
 
 
+def test_ears(asset: head.HeadAsset) -> None:
+    for name in ("ear_R", "ear_L"):
+        check_ear(asset.object(name), asset.field)
+    left, right = asset.object("ear_L").positions, asset.object("ear_R").positions
+    assert np.allclose(left * [-1.0, 1.0, 1.0], right)  # mirror images
+    assert left[:, 0].min() > 0.0
+
+
 def test_mouth_interior_is_inside_the_head(asset: head.HeadAsset) -> None:
     mouth = asset.object("mouth")
     assert (asset.field(mouth.positions) < 0.02).all()
@@ -234,7 +258,8 @@ def test_landmarks(asset: head.HeadAsset) -> None:
     loaded = yaml.safe_load(text)
     for name in REQUIRED_LANDMARKS:
         assert name in loaded, name
-    tree = cKDTree(asset.object("skin").positions)
+    # on the skin, or for the ears on the ear parts
+    tree = cKDTree(np.vstack([asset.object(n).positions for n in ("skin", "ear_R", "ear_L")]))
     for name, value in loaded.items():
         if name == "eye_radius" or name in INNER_POINTS:
             continue
@@ -303,6 +328,8 @@ def test_parameter_sweep_keeps_mesh_valid(round_index: int, high: bool) -> None:
     skin, fld, objects = head.generate_geometry(HeadParams().replace(**values), Detail(0.25))
     check_skin(objects[0], eye_centres(fld), fld.a.eye_radius)
     assert (fld(objects[3].positions) < 0.05).all(), f"mouth interior pokes through the skin ({values})"
+    for ear_obj in objects[4:]:
+        check_ear(ear_obj, fld)
 
 
 def test_load_params_errors(tmp_path: Path) -> None:

@@ -20,10 +20,10 @@ from PIL import Image
 from game.head.landmarks import compute_landmarks, landmarks_yaml
 from game.head.obj_writer import MTL_TEXT, ObjObject, obj_text
 from game.head.params import SPECS, HeadParams, load_params, params_yaml
-from game.head.parts import Part, eyeball, mouth_interior
+from game.head.parts import Part, ear, eyeball, mouth_interior
 from game.head.shape import HeadField
 from game.head.skin import Detail, Skin, build_skin, vertex_normals
-from game.head.texture import eye_texture, mouth_texture, skin_textures
+from game.head.texture import ear_texture, eye_texture, mouth_texture, skin_textures
 from game.head.uv import dir_to_uv, seam_corners
 
 __all__ = [
@@ -47,7 +47,7 @@ class HeadAsset:
     params: HeadParams
     skin: Skin
     field: HeadField
-    objects: list[ObjObject]  # skin, eye_L, eye_R, mouth (OBJ order)
+    objects: list[ObjObject]  # skin, eye_L, eye_R, mouth, ear_R, ear_L (OBJ order)
     landmarks: dict[str, list[float] | float]
     textures: dict[str, Image.Image]  # file name -> image
 
@@ -88,6 +88,7 @@ def generate_geometry(
     ]
     objects = [_skin_object(skin)] + [_part_object(e, "eye") for e in eyes]
     objects.append(_part_object(mouth_interior(an, skin), "mouth"))
+    objects += [_part_object(ear(fld, side), "ear") for side in (-1.0, 1.0)]
     return skin, fld, objects
 
 
@@ -101,8 +102,10 @@ def generate(params: HeadParams | None = None) -> HeadAsset:
         "skin_normal.png": normal,
         "eye_diffuse.png": eye_texture(fld.a.eye_radius),
         "mouth_diffuse.png": mouth_texture(),
+        "ear_diffuse.png": ear_texture(),
     }
-    return HeadAsset(params, skin, fld, objects, compute_landmarks(fld, skin), textures)
+    ears = {o.name: o.positions for o in objects if o.name.startswith("ear_")}
+    return HeadAsset(params, skin, fld, objects, compute_landmarks(fld, skin, ears), textures)
 
 
 def _png_bytes(img: Image.Image) -> bytes:

@@ -44,7 +44,7 @@ VARIANT_SCENE = """mesh:
   up: +y
   front: +z
   units: cm
-  draw: [skin, eye_L, eye_R, mouth]
+  draw: [skin, eye_L, eye_R, mouth, ear_L, ear_R]
   select: [skin]
 landmarks: head/landmarks.yaml
 camera:

@@ -55,7 +55,7 @@ DESCRIPTIONS: dict[str, str] = {
     "chin": "chin point (pogonion)",
     "jaw_pivot_{S}": "temporomandibular joint, in front of the ear (inner point; the jaw rotates about it)",
     "jaw_angle_{S}": "jaw angle (gonion), on the skin",
-    "ear_{S}": "outer side of the ear",
+    "ear_{S}": "outermost point of the ear (on the ear part)",
     "neck_base": "centre of the neck cut (inner point)",
     "eye_radius": "eyeball radius (a number, not a point)",
 }
@@ -68,7 +68,8 @@ def _surface(fld: HeadField, targets: Array) -> Array:
     return RAY_CENTRE + r[:, None] * d
 
 
-def compute_landmarks(fld: HeadField, skin: Skin) -> dict[str, list[float] | float]:
+def compute_landmarks(fld: HeadField, skin: Skin, ears: dict[str, Array]) -> dict[str, list[float] | float]:
+    """`ears`: the ear parts' vertex positions by object name (ear_L, ear_R); the rest is on the skin."""
     an, p = fld.a, fld.params
     lf = p.lower_face
     ex, ey, ez = an.eye
@@ -99,7 +100,6 @@ def compute_landmarks(fld: HeadField, skin: Skin) -> dict[str, list[float] | flo
         "mentalis_{S}": (0.7, an.chin[1] + 0.6, 9.0),
         "masseter_{S}": (an.gonion[0] + 0.3, -5.5 * lf, 2.5),
         "jaw_angle_{S}": (an.gonion[0] + 0.5, an.gonion[1] - 0.2, an.gonion[2]),
-        "ear_{S}": (an.ear[0] + 1.5, an.ear[1], an.ear[2]),
     }
     central: dict[str, tuple[float, float, float]] = {
         "forehead_center": (0.0, 5.5, 9.0),
@@ -148,6 +148,9 @@ def compute_landmarks(fld: HeadField, skin: Skin) -> dict[str, list[float] | flo
     out["mouth_center"] = 0.5 * (rim[n // 4] + rim[3 * n // 4])
     for side, sx in (("R", -1.0), ("L", 1.0)):
         out[f"jaw_pivot_{side}"] = np.array(an.tmj) * np.array([sx, 1.0, 1.0])
+    for side in ("R", "L"):  # the outermost point of the ear part
+        pts = ears[f"ear_{side}"]
+        out[f"ear_{side}"] = pts[np.argmax(np.abs(pts[:, 0]))]
     bottom = skin.positions[skin.neck_rows[-1]]
     out["neck_base"] = bottom.mean(axis=0)
     out.update(found)

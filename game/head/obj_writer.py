@@ -68,4 +68,11 @@ Kd 1.0 1.0 1.0
 Ks 0.05 0.05 0.05
 Ns 10
 map_Kd mouth_diffuse.png
+
+newmtl ear
+Ka 0.0 0.0 0.0
+Kd 1.0 1.0 1.0
+Ks 0.1 0.1 0.1
+Ns 20
+map_Kd ear_diffuse.png
 """

@@ -1,12 +1,13 @@
-"""The separate parts inside the skin: eyeballs and the mouth interior (cavity, teeth, tongue)."""
+"""The separate parts: eyeballs, the mouth interior (cavity, teeth, tongue) and the ears."""
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 
-from game.head.shape import Anatomy
+from game.head.shape import Anatomy, HeadField
 from game.head.skin import Skin
 
 Array = np.ndarray
@@ -196,3 +197,104 @@ def mouth_interior(an: Anatomy, skin: Skin) -> Part:
     allf = np.vstack(parts_f)
     alluv = np.vstack(parts_uv)
     return Part("mouth", allp, allf, alluv, allf.copy(), _normals(allp, allf))
+
+
+def ear(fld: HeadField, side: float, n_ang: int = 112, n_ring: int = 22) -> Part:
+    """One ear (pinna): its own closed mesh, its front edge sunk into the side of the skull.
+
+    The skin is star-shaped about one point, which cannot have the gap behind the ear, so each ear is a
+    separate part. It is meshed as two height fields over the ear's plane (the field is found along lines
+    across the ear, which in the ear frame are world x lines): the outer face marched from outside, the inner
+    face from the head's side, joined at the outline where the shell ends. Rings crowd toward the outline,
+    where the helix rolls over. Texture coordinates are the position in the ear's plane (both faces share the
+    texels of ear_diffuse.png).
+    """
+    es = fld.params.ear_size
+    y0, z0 = 0.1 * es, 0.0
+    t = np.linspace(0.0, 2.0 * np.pi, n_ang, endpoint=False)
+    cy, sz = np.cos(t), np.sin(t)
+    xs = np.linspace(-1.0, 1.4, 49)
+
+    def world(el: Array) -> Array:
+        return fld.ear_from_frame(el)
+
+    def inside_any(radius: Array) -> Array:
+        """Whether the line across the ear at in-plane radius `radius` (per angle) meets the ear."""
+        pts = np.column_stack(
+            [
+                np.tile(xs, n_ang),
+                np.repeat(y0 + radius * cy, len(xs)),
+                np.repeat(z0 + radius * sz * 0.55, len(xs)),
+            ]
+        )
+        return (fld.ear(world(pts)).reshape(n_ang, len(xs)) < 0.0).any(axis=1)
+
+    lo, hi = np.zeros(n_ang), np.full(n_ang, 4.5 * es)
+    for _ in range(22):  # the outline: the largest radius at each angle whose line still meets the ear
+        mid = 0.5 * (lo + hi)
+        ok = inside_any(mid)
+        lo, hi = np.where(ok, mid, lo), np.where(ok, hi, mid)
+    outline = lo
+    u = np.arange(1, n_ring) / n_ring
+    fracs = 1.0 - (1.0 - u) ** 1.6  # denser toward the outline
+    fy = y0 + np.outer(np.concatenate([[0.0], fracs, [0.999]]), outline * cy)
+    fz = z0 + np.outer(np.concatenate([[0.0], fracs, [0.999]]), outline * sz * 0.55)
+    fy[0], fz[0] = y0, z0  # the centre row collapses to one point per face below
+    grid = np.column_stack([np.zeros(fy.size), fy.ravel(), fz.ravel()])
+    xdir = np.array([1.0, 0.0, 0.0])
+
+    outer_o = world(grid - np.array([1.2, 0.0, 0.0]))
+    inner_o = world(grid + np.array([1.4, 0.0, 0.0]))
+    r_out = _march(fld.ear, outer_o, xdir, 2.8)
+    r_in = _march(fld.ear, inner_o, -xdir, 2.8)
+    outer = outer_o + r_out[:, None] * xdir
+    inner = inner_o - r_in[:, None] * xdir
+    rows = len(fracs) + 2
+    outer = outer.reshape(rows, n_ang, 3)
+    inner = inner.reshape(rows, n_ang, 3)
+    rim = 0.5 * (outer[-1] + inner[-1])
+    # vertices: outer centre, outer rings, rim, inner rings (reversed), inner centre
+    pos = np.vstack([outer[0, :1], outer[1:-1].reshape(-1, 3), rim, inner[-2:0:-1].reshape(-1, 3), inner[0, :1]])
+    n_r = rows - 2
+    ring = [1 + np.arange(n_ang) + k * n_ang for k in range(n_r)]  # outer rings, centre outward
+    rim_idx = 1 + n_r * n_ang + np.arange(n_ang)
+    inner_start = rim_idx[-1] + 1
+    inner_rings = [inner_start + np.arange(n_ang) + k * n_ang for k in range(n_r)]  # outline inward
+    centre_in = len(pos) - 1
+    seq = [np.zeros(n_ang, int)] + ring + [rim_idx] + inner_rings + [np.full(n_ang, centre_in)]
+    j = np.arange(n_ang)
+    jn = (j + 1) % n_ang
+    faces = []
+    for a_, b_ in zip(seq[:-1], seq[1:], strict=True):
+        faces.append(np.column_stack([a_[j], b_[j], b_[jn]]))
+        faces.append(np.column_stack([a_[j], b_[jn], a_[jn]]))
+    f = np.concatenate(faces)
+    f = f[(f[:, 0] != f[:, 1]) & (f[:, 1] != f[:, 2]) & (f[:, 0] != f[:, 2])]
+    # one consistent winding by construction; outward when the enclosed (signed) volume is positive
+    a, b, c = (pos[f[:, k]] for k in range(3))
+    if np.einsum("ij,ij->i", np.cross(b - a, c - a), a).sum() < 0:
+        f = f[:, [0, 2, 1]]
+    el = fld.ear_frame(pos)
+    uv = np.column_stack([0.5 + 0.45 * el[:, 2] / (1.7 * es), 0.5 + 0.45 * (el[:, 1] - y0) / (3.2 * es)])
+    if side < 0:
+        pos = pos * np.array([-1.0, 1.0, 1.0])
+        f = f[:, [0, 2, 1]]
+    return Part(f"ear_{'L' if side > 0 else 'R'}", pos, f, uv, f.copy(), _normals(pos, f))
+
+
+def _march(field: Callable[[Array], Array], origins: Array, direction: Array, length: float) -> Array:
+    """Distance from each origin along `direction` to the first point where the field is negative (the ear's
+    surface seen from that side); sampled finely (the ear's ridges are a few millimetres), then bisected."""
+    steps = np.linspace(0.0, length, 141)
+    pts = origins[:, None, :] + steps[None, :, None] * direction
+    d = field(pts.reshape(-1, 3)).reshape(len(origins), len(steps))
+    inside = d < 0.0
+    first = np.where(inside.any(axis=1), inside.argmax(axis=1), len(steps) - 1)
+    lo = steps[np.maximum(first - 1, 0)]
+    hi = steps[first]
+    for _ in range(16):
+        mid = 0.5 * (lo + hi)
+        neg = field(origins + mid[:, None] * direction) < 0.0
+        hi = np.where(neg, mid, hi)
+        lo = np.where(neg, lo, mid)
+    return 0.5 * (lo + hi)

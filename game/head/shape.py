@@ -6,7 +6,7 @@ Bilateral features are modelled for the left side and evaluated on |x|, which ke
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -21,6 +21,11 @@ Vec = tuple[float, float, float]
 RAY_CENTRE = np.array([0.0, -1.5, -0.5])
 # z of the forehead's front at the widest part of the cranium (the skull is placed from it)
 SKULL_FRONT = 9.6
+# The ears are separate parts set into the skull (see HeadField.ear): tilt of the ear back from vertical, and
+# the shear that makes its back rim stand away from the head (cm per cm toward the back)
+EAR_TILT = np.radians(14.0)
+EAR_FLARE = 0.3
+EAR_SINK = 0.12  # how far the ear's centre sits inside the skull's side (its front edge is buried deeper)
 
 
 @dataclass(frozen=True)
@@ -66,7 +71,7 @@ def anatomy(p: HeadParams) -> Anatomy:
         chin=(0.0, -10.4 * lf, 9.55 + p.chin_projection),
         gonion=(p.jaw_width / 2.0, -8.2 * lf, 0.8),
         tmj=(min(5.3, p.head_width * 0.345), -1.3, 0.9),
-        ear=(p.head_width * 0.47, -1.5, -0.6),
+        ear=(p.head_width * 0.47, -1.5, -0.6),  # x is replaced by HeadField from the skull's side
         neck_centre_z=-0.9,
         neck_front_y=neck_front_y,
         neck_back_y=-8.6,
@@ -80,6 +85,12 @@ class HeadField:
     def __init__(self, params: HeadParams) -> None:
         self.params = params
         self.a = anatomy(params)
+        # the ears are set into the skull where it actually is (the skin field has no ears, so this is the
+        # skull's side at the ear's height), whatever the head's width and the face's parameters
+        _, ey, ez = self.a.ear
+        xs = np.linspace(3.0, 11.0, 1601)
+        outside = self(np.column_stack([xs, np.full_like(xs, ey), np.full_like(xs, ez)])) > 0.0
+        self.a = replace(self.a, ear=(float(xs[np.argmax(outside)]) - EAR_SINK, ey, ez))
 
     def bounds(self) -> tuple[Array, Array]:
         """A box that holds the whole skin above the neck cut with a wide margin (ray marching starts on it)."""
@@ -131,6 +142,47 @@ class HeadField:
         cy = ey + 0.62 * rs
         return sdf.slot(m, (ex + 0.12, cy, ez + np.sqrt(rs * rs - (cy - ey) ** 2) + 0.12), 1.3, 0.22, 0.1)
 
+    def ear_frame(self, m: Array) -> Array:
+        """Mirrored points in the left ear's frame: x out of the ear's plane (sheared so the back rim stands
+        away from the skull), y up the ear (tilted back), z toward the face."""
+        ecx, ecy, ecz = self.a.ear
+        er = m - np.array([ecx, ecy, ecz])
+        ry = er[:, 1] * np.cos(EAR_TILT) + er[:, 2] * np.sin(EAR_TILT)
+        rz = -er[:, 1] * np.sin(EAR_TILT) + er[:, 2] * np.cos(EAR_TILT)
+        return np.column_stack([er[:, 0] - EAR_FLARE * (1.0 - rz), ry, rz])
+
+    def ear_from_frame(self, el: Array) -> Array:
+        """The inverse of ear_frame (points of the left ear)."""
+        ry, rz = el[:, 1], el[:, 2]
+        er = np.column_stack(
+            [
+                el[:, 0] + EAR_FLARE * (1.0 - rz),
+                ry * np.cos(EAR_TILT) - rz * np.sin(EAR_TILT),
+                ry * np.sin(EAR_TILT) + rz * np.cos(EAR_TILT),
+            ]
+        )
+        return er + np.array(self.a.ear)
+
+    def ear(self, pts: Array) -> Array:
+        """Signed distance of the left ear (pinna) alone: a flattened shell with the helix rolled along its
+        rim, the bowl (concha) and the groove inside the helix (scapha) pressed in, the antihelix ridge
+        between them and the tragus flap in front of the bowl. Evaluated on |x|, so it serves both ears."""
+        es = self.params.ear_size
+        el = self.ear_frame(np.column_stack([np.abs(pts[:, 0]), pts[:, 1], pts[:, 2]]))
+        pinna = sdf.ellipsoid(el, (0.1, 0.1 * es, 0.0), (0.5, 3.0 * es, 1.6 * es))
+        # helix: a tube rolled along the shell's rim (stops at the lobe, which stays a soft pad)
+        rim_q = np.column_stack([(el[:, 1] - 0.1 * es) / (2.85 * es), el[:, 2] / (1.45 * es)])
+        rim_r = np.sqrt(np.einsum("ij,ij->i", rim_q, rim_q))
+        rim_d = (rim_r - 1.0) * 1.5 * es
+        # the rim fades out toward the lobe (a hard stop would notch the outline there)
+        lobe = 1.0 - sdf.smoothstep(-2.0 * es, -1.0 * es, el[:, 1])
+        helix = np.sqrt(rim_d**2 + (el[:, 0] - 0.42) ** 2) - 0.27 * es + 0.6 * lobe
+        d = sdf.smin(pinna, helix, 0.25)
+        d = sdf.ssub(d, sdf.ellipsoid(el, (0.72, -0.35 * es, 0.3 * es), (0.42, 0.95 * es, 0.65 * es)), 0.35)
+        d = sdf.ssub(d, sdf.ellipsoid(el, (0.7, 1.35 * es, -0.15 * es), (0.2, 1.0 * es, 0.75 * es)), 0.25)
+        d = sdf.smin(d, sdf.round_cone(el, (0.55, 0.3 * es, -0.6 * es), (0.5, 1.6 * es, 0.5 * es), 0.17, 0.14), 0.2)
+        return sdf.smin(d, sdf.ellipsoid(el, (0.35, -0.55 * es, 1.25 * es), (0.3, 0.42 * es, 0.28)), 0.3)
+
     def __call__(self, pts: Array) -> Array:
         p, a = self.params, self.a
         x, y, z = pts[:, 0], pts[:, 1], pts[:, 2]
@@ -169,13 +221,18 @@ class HeadField:
         # Face mass below the brows and the mandible.
         d = sdf.smin(d, sdf.ellipsoid(pts, (0.0, -3.0 * lf, 2.8), (6.75, 6.2 * lf, 6.4)), 1.8)
         gx, gy, gz = a.gonion
-        chin_x = 2.1 * p.chin_width
+        chin_x = 1.9 * p.chin_width
         ment = (chin_x, a.chin[1] + 0.2 * lf, a.chin[2] - 1.75)
-        jaw = sdf.round_cone(m, (gx - 0.7, gy + 0.2, gz), ment, 1.05, 1.15)
+        jaw = sdf.round_cone(m, (gx - 0.7, gy + 0.2, gz), ment, 0.85, 1.0)
         ramus = sdf.round_cone(
             m, (gx - 0.8, gy + 0.4, gz), (a.tmj[0] - 0.6, a.tmj[1], a.tmj[2] + 0.3), 1.1, 0.9
         )
         d = sdf.smin(d, sdf.smin(jaw, ramus, 1.0), 2.6)
+        # the mandible's body in front of the masseter: a face is broad in front down to the chin, where a
+        # bare jaw cone from gonion to chin makes a V-shaped lower face
+        d = sdf.smin(
+            d, sdf.ellipsoid(m, (3.0 * p.chin_width, a.chin[1] + 1.2 * lf, a.chin[2] - 3.9), (1.9, 1.5 * lf, 2.3)), 1.6
+        )
         d = sdf.smin(
             d,
             sdf.ellipsoid(
@@ -201,11 +258,11 @@ class HeadField:
         d = sdf.smin(d, sdf.round_cone(m, (4.9, -1.7, 4.9), (6.55, -1.4, 1.2), 0.6, 0.5), 1.4)
         cf = p.cheek_fullness
         d = sdf.smin(
-            d, sdf.ellipsoid(m, (3.4, -4.3 * lf, 6.5 + 0.4 * (cf - 1.0)), (2.6, 2.7 * lf, 2.5 * cf)), 2.6
+            d, sdf.ellipsoid(m, (3.3, -3.9 * lf, 6.5 + 0.4 * (cf - 1.0)), (2.35, 2.3 * lf, 2.5 * cf)), 2.6
         )
 
         # buccal fat: fills the hollow between cheekbone and jaw (without it the face reads gaunt)
-        d = sdf.smin(d, sdf.ellipsoid(m, (4.2, -5.6 * lf, 3.8), (1.7, 2.3 * lf, 2.6 * cf)), 2.0)
+        d = sdf.smin(d, sdf.ellipsoid(m, (3.9, -6.7 * lf, 4.4), (1.3, 2.1 * lf, 2.6 * cf)), 1.8)
 
         # Temples: a shallow hollow behind the outer brow.
         d = sdf.ssub(
@@ -270,30 +327,4 @@ class HeadField:
         d = sdf.ssub(d, sdf.ellipsoid(pts, (0.0, my + 1.25 * lf, mz - 0.1), (0.28, 0.6 * lf, 0.2)), 0.3)
         d = sdf.ssub(d, sdf.ellipsoid(bend, (0.0, my - 1.5 * lf, mz - 0.6), (1.8, 0.5, 0.3)), 0.6)
 
-        # Ears: a flattened shell tilted back, with the bowl (concha) pressed in.
-        es = p.ear_size
-        ecx, ecy, ecz = a.ear
-        er = np.column_stack([m[:, 0] - ecx, m[:, 1] - ecy, m[:, 2] - ecz])
-        tilt = np.radians(14.0)
-        ry = er[:, 1] * np.cos(tilt) + er[:, 2] * np.sin(tilt)
-        rz = -er[:, 1] * np.sin(tilt) + er[:, 2] * np.cos(tilt)
-        flare = er[:, 0] - 0.18 * (1.0 - rz)  # back edge stands away from the skull
-        el = np.column_stack([flare, ry, rz])
-        pinna = sdf.ellipsoid(el, (0.1, 0.1 * es, 0.0), (0.5, 3.0 * es, 1.6 * es))
-        # helix: a tube rolled along the shell's rim (stops at the lobe, which stays a soft pad)
-        rim_q = np.column_stack([(el[:, 1] - 0.1 * es) / (2.85 * es), el[:, 2] / (1.45 * es)])
-        rim_r = np.sqrt(np.einsum("ij,ij->i", rim_q, rim_q))
-        rim_d = (rim_r - 1.0) * 1.5 * es
-        helix = np.sqrt(rim_d**2 + (el[:, 0] - 0.42) ** 2) - 0.27 * es
-        helix = np.maximum(helix, -(el[:, 1] + 1.4 * es) - 0.0)  # no rim along the lobe
-        shell = sdf.smin(pinna, helix, 0.25)
-        # a wide blend: the rays from RAY_CENTRE meet the back rim edge-on, and a steep step there meshes as
-        # a jagged cliff; the ear then rises from the skull on a ramp behind (it cannot stand free anyway)
-        d = sdf.smin(d, shell, 1.7)
-        # concha (the bowl at the canal), scapha (the groove inside the helix)
-        d = sdf.ssub(d, sdf.ellipsoid(el, (0.72, -0.35 * es, 0.3 * es), (0.42, 0.95 * es, 0.65 * es)), 0.35)
-        d = sdf.ssub(d, sdf.ellipsoid(el, (0.7, 1.35 * es, -0.15 * es), (0.2, 1.0 * es, 0.75 * es)), 0.25)
-        # antihelix ridge between them, and the tragus flap in front of the bowl
-        d = sdf.smin(d, sdf.round_cone(el, (0.55, 0.3 * es, -0.6 * es), (0.5, 1.6 * es, 0.5 * es), 0.17, 0.14), 0.2)
-        d = sdf.smin(d, sdf.ellipsoid(el, (0.35, -0.55 * es, 1.25 * es), (0.3, 0.42 * es, 0.28)), 0.3)
         return d

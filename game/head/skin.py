@@ -205,8 +205,7 @@ def _fibonacci_dirs(n: int, towards: Array, squeeze: float) -> Array:
 
 
 def _dense_patches(an: Anatomy) -> list[tuple[Callable[[Array], Array], float]]:
-    """(inside(dirs) -> mask, density factor) for the nose and both ears."""
-    tx, ty, tz = an.nose_tip
+    """(inside(dirs) -> mask, density factor) for the nose."""
     nose_c = np.array([0.0, 0.5 * (an.nasion[1] + an.subnasale[1]) - 0.3])
     nose_a = np.array([1.9 * an.p.nose_width + 0.4, 0.5 * (an.nasion[1] - an.subnasale[1]) + 0.9])
 
@@ -216,19 +215,7 @@ def _dense_patches(an: Anatomy) -> list[tuple[Callable[[Array], Array], float]]:
         q = (RAY_CENTRE[:2] + t[:, None] * d[:, :2] - nose_c) / nose_a
         return ok & (np.einsum("ij,ij->i", q, q) < 1.0)
 
-    ex, ey, ez = an.ear
-    es = an.p.ear_size
-    ear_c = np.array([ey + 0.2, ez - 0.2])
-    ear_a = np.array([3.7 * es, 2.4 * es])
-
-    def ears(d: Array) -> Array:
-        ax = np.abs(d[:, 0])
-        ok = ax > 0.3
-        t = (ex - RAY_CENTRE[0] * np.sign(d[:, 0])) / np.where(ok, ax, 1.0)
-        q = (RAY_CENTRE[1:] + t[:, None] * d[:, 1:] - ear_c) / ear_a
-        return ok & (np.einsum("ij,ij->i", q, q) < 1.0)
-
-    return [(nose, 6.0), (ears, 4.0)]
+    return [(nose, 6.0)]
 
 
 def _eyeball_hit(dirs: Array, centre: Array, radius: float) -> tuple[Array, Array]:
@@ -309,8 +296,8 @@ def build_skin(params: HeadParams, detail: Detail | None = None) -> tuple[Skin, 
     face_dir = np.array([0.0, -2.0, 9.0]) - RAY_CENTRE
     n_bg = detail.count(11000, 800)
     bg = _fibonacci_dirs(n_bg, face_dir, 0.5)
-    # The nose's sides and the ear rims stand almost parallel to the rays, so an even spread of directions
-    # samples them with long slivers (stair-stepped shading). Denser lattices replace the spread there.
+    # The nose's sides stand almost parallel to the rays, so an even spread of directions samples them with
+    # long slivers (stair-stepped shading). A denser lattice replaces the spread there.
     patches = _dense_patches(an)
     dense = [bg[~np.any([inside(bg) for inside, _ in patches], axis=0)]]
     for inside, factor in patches:

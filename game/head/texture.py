@@ -101,6 +101,16 @@ def skin_textures(
     brow = inside * np.clip(0.45 + 0.75 * streak, 0.0, 1.0)
     col = _mix(col, (0.27, 0.19, 0.14), 0.8 * brow)
 
+    # shaved beard shadow: the grey-blue cast of stubble below a line from the nose's side up to the
+    # sideburns, in front of the ears, fading down the neck (the lips are painted over it below)
+    ax3 = mirror[..., 0]
+    beard_line = an.subnasale[1] + 0.2 + 0.62 * np.clip(ax3 - 1.5, 0.0, 6.0)
+    beard = np.clip((beard_line - P[..., 1]) / 0.9, 0.0, 1.0)
+    beard *= np.clip((P[..., 2] - (an.ear[2] + 1.0)) / 1.2, 0.0, 1.0)
+    beard *= np.clip((P[..., 1] - (an.chin[1] - 2.5)) / 1.5, 0.0, 1.0)
+    beard = ndimage.gaussian_filter(beard, 5.0, mode="nearest") * (0.75 + 0.25 * np.clip(pores + 0.5, 0, 1))
+    col = _mix(col, (0.5, 0.44, 0.43), 0.2 * beard)
+
     # lips: vermilion from the lip bodies; the rolled-in margins darker
     upper, lower = fld.lips(flat)
     hw = an.mouth_half_width
@@ -221,4 +231,19 @@ def mouth_texture(size: int = 64) -> Image.Image:
     tongue = (uu > 0.5) & (vv <= 0.5)
     col[teeth] = (0.9, 0.87, 0.78)
     col[tongue] = (0.68, 0.33, 0.33)
+    return Image.fromarray(np.clip(col * 255.0 + 0.5, 0, 255).astype(np.uint8), "RGB")
+
+
+def ear_texture(size: int = 128) -> Image.Image:
+    """The ears' colour: the skin's tone, a little redder toward the rim (ears are thin and well supplied
+    with blood), with the skin's mottling. Both faces of an ear share it (see parts.ear)."""
+    g = (np.arange(size) + 0.5) / size
+    uu, vv = np.meshgrid(g, 1.0 - g)
+    rim = np.clip((np.hypot((uu - 0.5) / 0.48, (vv - 0.5) / 0.48) - 0.55) / 0.45, 0.0, 1.0)
+    col = np.empty((size, size, 3))
+    col[...] = (0.86, 0.66, 0.55)
+    col *= (1.0 + 0.035 * fractal((size, size), 4, 3, SEED + 20) + 0.015 * fractal((size, size), 24, 2, SEED + 21))[
+        ..., None
+    ]
+    col = _mix(col, (0.84, 0.49, 0.46), 0.1 + 0.2 * rim)
     return Image.fromarray(np.clip(col * 255.0 + 0.5, 0, 255).astype(np.uint8), "RGB")
