@@ -2,11 +2,11 @@
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 
+from game.head.raycast import first_inside
 from game.head.shape import Anatomy, HeadField
 from game.head.skin import Skin
 
@@ -214,9 +214,7 @@ def ear(fld: HeadField, side: float, n_ang: int = 112, n_ring: int = 22) -> Part
     t = np.linspace(0.0, 2.0 * np.pi, n_ang, endpoint=False)
     cy, sz = np.cos(t), np.sin(t)
     xs = np.linspace(-1.0, 1.4, 49)
-
-    def world(el: Array) -> Array:
-        return fld.ear_from_frame(el)
+    aspect = 0.55  # the outline is searched on ellipses this much narrower (front to back) than tall
 
     def inside_any(radius: Array) -> Array:
         """Whether the line across the ear at in-plane radius `radius` (per angle) meets the ear."""
@@ -224,10 +222,10 @@ def ear(fld: HeadField, side: float, n_ang: int = 112, n_ring: int = 22) -> Part
             [
                 np.tile(xs, n_ang),
                 np.repeat(y0 + radius * cy, len(xs)),
-                np.repeat(z0 + radius * sz * 0.55, len(xs)),
+                np.repeat(z0 + radius * sz * aspect, len(xs)),
             ]
         )
-        return (fld.ear(world(pts)).reshape(n_ang, len(xs)) < 0.0).any(axis=1)
+        return (fld.ear(fld.ear_from_frame(pts)).reshape(n_ang, len(xs)) < 0.0).any(axis=1)
 
     lo, hi = np.zeros(n_ang), np.full(n_ang, 4.5 * es)
     for _ in range(22):  # the outline: the largest radius at each angle whose line still meets the ear
@@ -236,20 +234,22 @@ def ear(fld: HeadField, side: float, n_ang: int = 112, n_ring: int = 22) -> Part
         lo, hi = np.where(ok, mid, lo), np.where(ok, hi, mid)
     outline = lo
     u = np.arange(1, n_ring) / n_ring
-    fracs = 1.0 - (1.0 - u) ** 1.6  # denser toward the outline
-    fy = y0 + np.outer(np.concatenate([[0.0], fracs, [0.999]]), outline * cy)
-    fz = z0 + np.outer(np.concatenate([[0.0], fracs, [0.999]]), outline * sz * 0.55)
-    fy[0], fz[0] = y0, z0  # the centre row collapses to one point per face below
+    # rows from the centre out to just inside the outline, denser toward it
+    fracs = np.concatenate([[0.0], 1.0 - (1.0 - u) ** 1.6, [0.999]])
+    fy = y0 + np.outer(fracs, outline * cy)
+    fz = z0 + np.outer(fracs, outline * sz * aspect)
     grid = np.column_stack([np.zeros(fy.size), fy.ravel(), fz.ravel()])
     xdir = np.array([1.0, 0.0, 0.0])
 
-    outer_o = world(grid - np.array([1.2, 0.0, 0.0]))
-    inner_o = world(grid + np.array([1.4, 0.0, 0.0]))
-    r_out = _march(fld.ear, outer_o, xdir, 2.8)
-    r_in = _march(fld.ear, inner_o, -xdir, 2.8)
+    # lines across the ear are world x lines (the ear frame only shears x): each face is the first crossing
+    # seen from its own side
+    outer_o = fld.ear_from_frame(grid - np.array([1.2, 0.0, 0.0]))
+    inner_o = fld.ear_from_frame(grid + np.array([1.4, 0.0, 0.0]))
+    r_out = first_inside(fld.ear, outer_o, xdir, 2.8)
+    r_in = first_inside(fld.ear, inner_o, -xdir, 2.8)
     outer = outer_o + r_out[:, None] * xdir
     inner = inner_o - r_in[:, None] * xdir
-    rows = len(fracs) + 2
+    rows = len(fracs)
     outer = outer.reshape(rows, n_ang, 3)
     inner = inner.reshape(rows, n_ang, 3)
     rim = 0.5 * (outer[-1] + inner[-1])
@@ -281,20 +281,3 @@ def ear(fld: HeadField, side: float, n_ang: int = 112, n_ring: int = 22) -> Part
         f = f[:, [0, 2, 1]]
     return Part(f"ear_{'L' if side > 0 else 'R'}", pos, f, uv, f.copy(), _normals(pos, f))
 
-
-def _march(field: Callable[[Array], Array], origins: Array, direction: Array, length: float) -> Array:
-    """Distance from each origin along `direction` to the first point where the field is negative (the ear's
-    surface seen from that side); sampled finely (the ear's ridges are a few millimetres), then bisected."""
-    steps = np.linspace(0.0, length, 141)
-    pts = origins[:, None, :] + steps[None, :, None] * direction
-    d = field(pts.reshape(-1, 3)).reshape(len(origins), len(steps))
-    inside = d < 0.0
-    first = np.where(inside.any(axis=1), inside.argmax(axis=1), len(steps) - 1)
-    lo = steps[np.maximum(first - 1, 0)]
-    hi = steps[first]
-    for _ in range(16):
-        mid = 0.5 * (lo + hi)
-        neg = field(origins + mid[:, None] * direction) < 0.0
-        hi = np.where(neg, mid, hi)
-        lo = np.where(neg, lo, mid)
-    return 0.5 * (lo + hi)

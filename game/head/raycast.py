@@ -46,15 +46,31 @@ def trace_inward(
         r[active[outside]] -= step[outside]
         active = active[outside]
     # bisection between the last outside radius and the first inside one, for a crisp surface
-    lo = r - 0.01  # inside (or on the surface)
-    hi = r_out
-    lo = np.minimum(lo, hi)
-    for _ in range(14):
-        mid = 0.5 * (lo + hi)
-        inside = field(origin + mid[:, None] * dirs) < 0.0
-        lo = np.where(inside, mid, lo)
-        hi = np.where(inside, hi, mid)
-    return 0.5 * (lo + hi)
+    inside = np.minimum(r - 0.01, r_out)  # inside (or on the surface)
+    return refine(field, origin, dirs, inside, r_out, 14)
+
+
+def refine(field: Field, origin: Array, dirs: Array, inside: Array, outside: Array, steps: int) -> Array:
+    """Bisection along each ray between a distance known to be inside the field and one outside it."""
+    for _ in range(steps):
+        mid = 0.5 * (inside + outside)
+        neg = field(origin + mid[:, None] * dirs) < 0.0
+        inside = np.where(neg, mid, inside)
+        outside = np.where(neg, outside, mid)
+    return 0.5 * (inside + outside)
+
+
+def first_inside(field: Field, origins: Array, direction: Array, length: float, samples: int = 141) -> Array:
+    """Distance from each origin (outside the field) along one direction to the first point inside it.
+
+    Sampled at fixed steps rather than sphere-traced: the approximate distances of thin ridges (the ear's
+    helix and antihelix, a few millimetres) can overestimate and be stepped over; then bisected."""
+    steps = np.linspace(0.0, length, samples)
+    pts = origins[:, None, :] + steps[None, :, None] * direction
+    neg = field(pts.reshape(-1, 3)).reshape(len(origins), samples) < 0.0
+    first = np.where(neg.any(axis=1), neg.argmax(axis=1), samples - 1)
+    dirs = np.broadcast_to(direction, origins.shape)
+    return refine(field, origins, dirs, steps[first], steps[np.maximum(first - 1, 0)], 16)
 
 
 def _box_exit(origin: Array, dirs: Array, box: tuple[Array, Array]) -> Array:
@@ -81,9 +97,4 @@ def bisect_outward(field: Field, starts: Array, dirs: Array, r_max: float = 12.0
         lo[exit_now] = r - (rs[1] - rs[0])
         found |= exit_now
         inside_prev = inside
-    for _ in range(16):
-        mid = 0.5 * (lo + hi)
-        inside = field(starts + mid[:, None] * dirs) < 0.0
-        lo = np.where(inside, mid, lo)
-        hi = np.where(inside, hi, mid)
-    return 0.5 * (lo + hi)
+    return refine(field, starts, dirs, lo, hi, 16)

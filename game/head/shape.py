@@ -95,7 +95,7 @@ class HeadField:
     def bounds(self) -> tuple[Array, Array]:
         """A box that holds the whole skin above the neck cut with a wide margin (ray marching starts on it)."""
         p, a = self.params, self.a
-        half_x = p.head_width / 2.0 * max(1.0, p.forehead_width) + 3.5 * p.ear_size + 1.5
+        half_x = p.head_width / 2.0 * max(1.0, p.forehead_width) + 2.0  # the ears are separate parts
         top = p.crown_height + 2.0
         front = a.nose_tip[2] + 2.5
         back = SKULL_FRONT - p.head_length - 2.5

@@ -103,8 +103,7 @@ def skin_textures(
 
     # shaved beard shadow: the grey-blue cast of stubble below a line from the nose's side up to the
     # sideburns, in front of the ears, fading down the neck (the lips are painted over it below)
-    ax3 = mirror[..., 0]
-    beard_line = an.subnasale[1] + 0.2 + 0.62 * np.clip(ax3 - 1.5, 0.0, 6.0)
+    beard_line = an.subnasale[1] + 0.2 + 0.62 * np.clip(mirror[..., 0] - 1.5, 0.0, 6.0)
     beard = np.clip((beard_line - P[..., 1]) / 0.9, 0.0, 1.0)
     beard *= np.clip((P[..., 2] - (an.ear[2] + 1.0)) / 1.2, 0.0, 1.0)
     beard *= np.clip((P[..., 1] - (an.chin[1] - 2.5)) / 1.5, 0.0, 1.0)
