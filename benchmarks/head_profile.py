@@ -42,6 +42,11 @@ def _width(points: np.ndarray, y: float, z_cut: float) -> float:
     return float(2.0 * np.abs(band[:, 0]).max()) if len(band) else float("nan")
 
 
+def _depth(points: np.ndarray, x: float, y: float) -> float:
+    band = points[(np.abs(points[:, 0] - x) < 0.3) & (np.abs(points[:, 1] - y) < 0.13)]
+    return float(band[:, 2].max()) if len(band) else float("nan")
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m benchmarks.head_profile", description=__doc__.splitlines()[0])
     ap.add_argument("--head", type=Path, default=ROOT / "data" / "head", help="a generated head folder")
@@ -64,9 +69,15 @@ def main(argv: list[str] | None = None) -> int:
     ys = np.arange(0.0, -12.0, -1.0)
     print("| z_cut | " + " | ".join(f"y {y:.0f}" for y in ys) + " |\n|---|" + "---|" * len(ys))
     for z_cut in (-2.0, 0.0, 1.0, 2.0):
-        cells = [f"{_width(gen, y, z_cut):.1f} / {_width(ict, y, z_cut - ICT_EYE_OFFSET):.1f}" for y in ys]
+        cells = [f"{_width(gen, y, z_cut):.1f} / {_width(ict, y, z_cut + ICT_EYE_OFFSET):.1f}" for y in ys]
         print(f"| {z_cut:g} | " + " | ".join(cells) + " |")
     print("\n(cells: generated / ICT)")
+    xs = (0.0, 1.5, 3.0, 4.0)
+    print("\nprofile: depth (cm ahead of the eye centres) of the face's front at x cm from the midline")
+    print("| y | " + " | ".join(f"x {x:g}" for x in xs) + " |\n|---|" + "---|" * len(xs))
+    for y in np.arange(-4.0, -12.01, -0.5):
+        cells = [f"{_depth(gen, x, y):.2f} / {_depth(ict, x, y) - ICT_EYE_OFFSET:.2f}" for x in xs]
+        print(f"| {y:.1f} | " + " | ".join(cells) + " |")
     return 0
 
 

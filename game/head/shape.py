@@ -25,7 +25,7 @@ SKULL_FRONT = 9.6
 # the shear that makes its back rim stand away from the head (cm per cm toward the back)
 EAR_TILT = np.radians(14.0)
 EAR_FLARE = 0.3
-EAR_SINK = 0.12  # how far the ear's centre sits inside the skull's side (its front edge is buried deeper)
+EAR_SINK = 0.05  # how far the ear's centre sits inside the skull's side (its front edge is buried deeper)
 
 
 @dataclass(frozen=True)
@@ -56,8 +56,8 @@ def anatomy(p: HeadParams) -> Anatomy:
     eye = (p.eye_separation / 2.0, 0.0, 7.25 - p.eye_depth - (p.eye_size - 1.2) * 0.6)
     tip_z = 9.0 + 2.15 * p.nose_projection
     tip_y = -3.8 * p.nose_length
-    mouth_y = -7.35 * lf
-    neck_front_y = -12.2 * lf
+    mouth_y = -7.05 * lf
+    neck_front_y = -12.6 * lf
     return Anatomy(
         p=p,
         eye=eye,
@@ -67,8 +67,8 @@ def anatomy(p: HeadParams) -> Anatomy:
         mouth_half_width=p.mouth_width / 2.0,
         nose_tip=(0.0, tip_y, tip_z + 0.8),
         nasion=(0.0, 0.55, 8.5),
-        subnasale=(0.0, tip_y - 1.15 * p.nose_length, 10.2),
-        chin=(0.0, -10.4 * lf, 9.55 + p.chin_projection),
+        subnasale=(0.0, tip_y - 1.15 * p.nose_length, 10.4),
+        chin=(0.0, -10.7 * lf, 9.7 + p.chin_projection),
         gonion=(p.jaw_width / 2.0, -8.2 * lf, 0.8),
         tmj=(min(5.3, p.head_width * 0.345), -1.3, 0.9),
         ear=(p.head_width * 0.47, -1.5, -0.6),  # x is replaced by HeadField from the skull's side
@@ -116,12 +116,17 @@ class HeadField:
         mx, my, mz = a.mouth
         bend = self._bend(pts)
         upper = sdf.ellipsoid(
-            bend, (0.0, my + 0.36 * lf, mz - 0.68), (hw * 0.97, 0.5 * lfull, 0.74 + 0.2 * lfull)
+            bend, (0.0, my + 0.45 * lf, mz - 0.5), (hw * 0.97, 0.55 * lfull, 0.74 + 0.2 * lfull)
         )
         lower = sdf.ellipsoid(
-            bend, (0.0, my - 0.5 * lf, mz - 0.9), (hw * 0.88, 0.58 * lfull, 0.82 + 0.22 * lfull)
+            bend, (0.0, my - 0.6 * lf, mz - 0.9), (hw * 0.88, 0.58 * lfull, 0.82 + 0.22 * lfull)
         )
         return upper, lower
+
+    def lip_line(self, pts: Array) -> Array:
+        """Distance to the groove between the lips (a thin slot following the teeth arch)."""
+        _, my, mz = self.a.mouth
+        return sdf.slot(self._bend(pts), (0.0, my, mz), self.a.mouth_half_width * 0.92, 1.1, 0.1)
 
     def nostrils(self, pts: Array) -> Array:
         """Distance to the nostril cavities: teardrops pointing along the rays toward RAY_CENTRE, so the
@@ -135,20 +140,32 @@ class HeadField:
         nq = np.column_stack([(np.abs(pts[:, 0]) - nos[0]) * 1.45 + nos[0], pts[:, 1], pts[:, 2]])
         return sdf.round_cone(nq, tuple(nos - 0.3 * u), tuple(nos + 0.6 * u), 0.19, 0.12)
 
+    def ala(self, m: Array) -> Array:
+        """Distance to the left nostril wing (mirrored points; the texture shades its crease from it)."""
+        p, (_, ty, tz) = self.params, self.a.nose_tip
+        centre = (1.05 * p.nose_width, ty - 0.62 * p.nose_length, tz - 0.8 - 1.3)
+        return sdf.ellipsoid(m, centre, (0.55 * p.nose_width, 0.5, 0.72))
+
     def lid_crease(self, m: Array) -> Array:
-        """Distance to the groove of the upper-lid crease (mirrored points; the texture shades it too)."""
+        """Distance to the groove of the upper-lid crease (mirrored points; the texture shades it too): a thin
+        tube lying on the lid shell along an arch above the lid margin, thinning toward the eye's corners."""
         ex, ey, ez = self.a.eye
-        rs = self.a.lid_radius
-        cy = ey + 0.62 * rs
-        return sdf.slot(m, (ex + 0.12, cy, ez + np.sqrt(rs * rs - (cy - ey) ** 2) + 0.12), 1.3, 0.22, 0.1)
+        v = m - np.array([ex + 0.1, ey, ez])
+        u = v[:, 0] / 1.5
+        arch = np.sqrt(np.clip(1.0 - u * u, 0.0, 1.0))
+        height = 0.3 + 0.6 * arch
+        radial = np.sqrt(np.einsum("ij,ij->i", v, v)) - (self.a.lid_radius + 0.04)
+        tube = np.hypot(v[:, 1] - height, radial) - 0.1 * (0.3 + 0.7 * arch)
+        # nothing past the corners or behind the eye
+        return tube + 2.0 * np.maximum(np.abs(u) - 1.0, 0.0) + 2.0 * np.maximum(0.3 - v[:, 2], 0.0)
 
     def ear_frame(self, m: Array) -> Array:
         """Mirrored points in the left ear's frame: x out of the ear's plane (sheared so the back rim stands
         away from the skull), y up the ear (tilted back), z toward the face."""
         ecx, ecy, ecz = self.a.ear
         er = m - np.array([ecx, ecy, ecz])
-        ry = er[:, 1] * np.cos(EAR_TILT) + er[:, 2] * np.sin(EAR_TILT)
-        rz = -er[:, 1] * np.sin(EAR_TILT) + er[:, 2] * np.cos(EAR_TILT)
+        ry = er[:, 1] * np.cos(EAR_TILT) - er[:, 2] * np.sin(EAR_TILT)
+        rz = er[:, 1] * np.sin(EAR_TILT) + er[:, 2] * np.cos(EAR_TILT)
         return np.column_stack([er[:, 0] - EAR_FLARE * (1.0 - rz), ry, rz])
 
     def ear_from_frame(self, el: Array) -> Array:
@@ -157,8 +174,8 @@ class HeadField:
         er = np.column_stack(
             [
                 el[:, 0] + EAR_FLARE * (1.0 - rz),
-                ry * np.cos(EAR_TILT) - rz * np.sin(EAR_TILT),
-                ry * np.sin(EAR_TILT) + rz * np.cos(EAR_TILT),
+                ry * np.cos(EAR_TILT) + rz * np.sin(EAR_TILT),
+                -ry * np.sin(EAR_TILT) + rz * np.cos(EAR_TILT),
             ]
         )
         return er + np.array(self.a.ear)
@@ -180,7 +197,17 @@ class HeadField:
         d = sdf.smin(pinna, helix, 0.25)
         d = sdf.ssub(d, sdf.ellipsoid(el, (0.72, -0.35 * es, 0.3 * es), (0.42, 0.95 * es, 0.65 * es)), 0.35)
         d = sdf.ssub(d, sdf.ellipsoid(el, (0.7, 1.35 * es, -0.15 * es), (0.2, 1.0 * es, 0.75 * es)), 0.25)
-        d = sdf.smin(d, sdf.round_cone(el, (0.55, 0.3 * es, -0.6 * es), (0.5, 1.6 * es, 0.5 * es), 0.17, 0.14), 0.2)
+        # antihelix: a ridge rising from behind the bowl, parallel to the helix, that forks at the top into
+        # an upper limb toward the rim and a lower one running forward over the bowl
+        stem = ((0.4, -1.15 * es, -0.45 * es), (0.45, -0.2 * es, -0.6 * es), (0.45, 0.7 * es, -0.4 * es))
+        ridge = sdf.smin(
+            sdf.round_cone(el, stem[0], stem[1], 0.24, 0.24),
+            sdf.round_cone(el, stem[1], stem[2], 0.24, 0.22),
+            0.3,
+        )
+        ridge = sdf.smin(ridge, sdf.round_cone(el, stem[2], (0.4, 1.8 * es, -0.3 * es), 0.2, 0.15), 0.3)
+        ridge = sdf.smin(ridge, sdf.round_cone(el, stem[2], (0.4, 0.8 * es, 0.55 * es), 0.2, 0.15), 0.3)
+        d = sdf.smin(d, ridge, 0.35)
         return sdf.smin(d, sdf.ellipsoid(el, (0.35, -0.55 * es, 1.25 * es), (0.3, 0.42 * es, 0.28)), 0.3)
 
     def __call__(self, pts: Array) -> Array:
@@ -209,21 +236,32 @@ class HeadField:
         # Neck: an elliptic column, blended wide so nape and throat flow into skull and jaw.
         nz = a.neck_centre_z
         nr = p.neck_width / 2.0
-        q = np.column_stack([x / nr, (z - nz - 0.16 * (y + 12.0)) / (nr * 0.9)])
+        # widening toward the neck cut, most at the back and sides (trapezius): a straight column reads as
+        # a mannequin's neck
+        base = sdf.smoothstep(a.neck_front_y - 1.0, a.neck_bottom_y, y)
+        along = z - nz - 0.16 * (y + 12.0)
+        back = along < 0.0
+        q = np.column_stack(
+            [x / (nr * (1.0 + 0.12 * base)), along / (nr * 0.9 * (1.0 + np.where(back, 0.14, 0.04) * base))]
+        )
         neck = (np.sqrt(np.einsum("ij,ij->i", q, q)) - 1.0) * nr
         neck = np.maximum(neck, y - 0.0)  # column ends inside the skull
         # sternocleidomastoids: from behind the ear down and forward to the sternum, a hint of the V
         scm_end = (0.13 * nr, a.neck_bottom_y + 0.5, nz + 0.16 * (a.neck_bottom_y + 12.0) + 0.8 * nr)
         scm = sdf.round_cone(m, (0.42 * nr, -3.2, -1.9), scm_end, 1.05, 0.75)
         neck = sdf.smin(neck, scm, 1.2)
+        # the larynx (Adam's apple) under the chin
+        larynx_y = a.neck_front_y - 2.2
+        larynx_z = nz + 0.16 * (larynx_y + 12.0) + 0.9 * nr - 0.45
+        neck = sdf.smin(neck, sdf.ellipsoid(pts, (0.0, larynx_y, larynx_z), (0.75, 1.0, 0.6)), 0.7)
         d = sdf.smin(d, neck, 3.0)
 
         # Face mass below the brows and the mandible.
         d = sdf.smin(d, sdf.ellipsoid(pts, (0.0, -3.0 * lf, 2.8), (6.75, 6.2 * lf, 6.4)), 1.8)
         gx, gy, gz = a.gonion
-        chin_x = 1.9 * p.chin_width
-        ment = (chin_x, a.chin[1] + 0.2 * lf, a.chin[2] - 1.75)
-        jaw = sdf.round_cone(m, (gx - 0.7, gy + 0.2, gz), ment, 0.85, 1.0)
+        chin_x = 1.5 * p.chin_width
+        ment = (chin_x, a.chin[1] + 0.3 * lf, a.chin[2] - 2.0)
+        jaw = sdf.round_cone(m, (gx - 0.7, gy + 0.2, gz), ment, 0.85, 0.9)
         ramus = sdf.round_cone(
             m, (gx - 0.8, gy + 0.4, gz), (a.tmj[0] - 0.6, a.tmj[1], a.tmj[2] + 0.3), 1.1, 0.9
         )
@@ -231,12 +269,12 @@ class HeadField:
         # the mandible's body in front of the masseter: a face is broad in front down to the chin, where a
         # bare jaw cone from gonion to chin makes a V-shaped lower face
         d = sdf.smin(
-            d, sdf.ellipsoid(m, (3.0 * p.chin_width, a.chin[1] + 1.2 * lf, a.chin[2] - 3.9), (1.9, 1.5 * lf, 2.3)), 1.6
+            d, sdf.ellipsoid(m, (2.7 * p.chin_width, a.chin[1] + 1.2 * lf, a.chin[2] - 3.9), (1.9, 1.5 * lf, 2.3)), 1.6
         )
         d = sdf.smin(
             d,
             sdf.ellipsoid(
-                pts, (0.0, a.chin[1] + 0.35 * lf, a.chin[2] - 1.7), (2.6 * p.chin_width, 1.5 * lf, 1.75)
+                pts, (0.0, a.chin[1] + 0.35 * lf, a.chin[2] - 1.7), (2.2 * p.chin_width, 1.5 * lf, 1.75)
             ),
             2.0,
         )
@@ -249,24 +287,31 @@ class HeadField:
             ),
             1.6,
         )
+        # the skin of the upper lip, sloping forward from under the nose to the red lip
+        sx, sy, sz = a.subnasale
+        # (flattened across: a round tube stood out as a ridge down the middle of the lip)
+        lip_skin = sdf.round_cone(
+            np.column_stack([x * 0.5, y, z]), (0.0, sy - 0.2, sz - 1.1), (0.0, my + 0.8 * lf, mz - 0.8), 1.1, 1.0
+        )
+        d = sdf.smin(d, lip_skin, 0.8)
 
         # Cheekbones (malar eminence) and soft cheeks.
         cb = p.cheekbones
         d = sdf.smin(
-            d, sdf.ellipsoid(m, (4.55, -1.75, 5.75 + 0.5 * (cb - 1.0)), (2.0, 1.25, 1.6)), 1.3 * cb + 0.4
+            d, sdf.ellipsoid(m, (4.35, -1.75, 5.35 + 0.5 * (cb - 1.0)), (2.0, 1.25, 1.6)), 1.3 * cb + 0.4
         )
         d = sdf.smin(d, sdf.round_cone(m, (4.9, -1.7, 4.9), (6.55, -1.4, 1.2), 0.6, 0.5), 1.4)
         cf = p.cheek_fullness
         d = sdf.smin(
-            d, sdf.ellipsoid(m, (3.3, -3.9 * lf, 6.5 + 0.4 * (cf - 1.0)), (2.35, 2.3 * lf, 2.5 * cf)), 2.6
+            d, sdf.ellipsoid(m, (3.3, -3.9 * lf, 5.8 + 0.4 * (cf - 1.0)), (2.35, 2.3 * lf, 2.5 * cf)), 2.0
         )
 
         # buccal fat: fills the hollow between cheekbone and jaw (without it the face reads gaunt)
-        d = sdf.smin(d, sdf.ellipsoid(m, (3.9, -6.7 * lf, 4.4), (1.3, 2.1 * lf, 2.6 * cf)), 1.8)
+        d = sdf.smin(d, sdf.ellipsoid(m, (4.3, -6.4 * lf, 4.2), (1.5, 2.4 * lf, 2.6 * cf)), 1.8)
 
         # Temples: a shallow hollow behind the outer brow.
         d = sdf.ssub(
-            d, sdf.ellipsoid(m, (p.head_width * 0.5 * p.forehead_width - 0.2, 1.6, 4.4), (0.9, 1.9, 2.0)), 1.4
+            d, sdf.ellipsoid(m, (p.head_width * 0.5 * p.forehead_width + 0.05, 1.6, 4.4), (0.9, 1.9, 2.0)), 1.4
         )
 
         # Brow ridge and glabella above the eyes.
@@ -281,11 +326,11 @@ class HeadField:
         # (a shallow socket and a wide lid blend: a deep socket makes the lids read as rings)
         d = sdf.ssub(d, sdf.ellipsoid(m, (ex + 0.05, ey + 0.25, ez + 1.45), (1.8, 1.2, 1.1)), 0.9)
         d = sdf.smin(d, sdf.sphere(m, np.array(a.eye), a.lid_radius), 0.75)
-        d = sdf.smin(d, sdf.ellipsoid(m, (ex + 0.1, ey - 1.4, ez + 0.45), (1.6, 0.7, 0.8)), 0.8)
+        d = sdf.smin(d, sdf.ellipsoid(m, (ex - 0.1, ey - 1.4, ez + 0.45), (1.35, 0.7, 0.8)), 0.8)
         d = sdf.smin(d, sdf.ellipsoid(m, (ex + 0.05, ey + 1.0, ez + 0.55), (1.6, 0.45, 0.85)), 0.6)
         # upper-lid crease: a soft groove where the lid skin folds under the brow fat (without it the lid is
         # one smooth ring around the eye and the eye stares)
-        d = sdf.ssub(d, self.lid_crease(m), 0.22)
+        d = sdf.ssub(d, self.lid_crease(m), 0.15)
 
         # Nose: a narrow bridge widening to the tip, a two-lobed tip, alar wings set off from the cheek by
         # their crease, a columella, and nostrils carved as real openings.
@@ -305,10 +350,21 @@ class HeadField:
             0.75,
         )
         d = sdf.smin(d, bridge, 1.0)
+        # the nose's side walls down to the cheeks: without them the tip stood free in front of the face
+        # at the top of the wings, and rays passing beside it met the face far behind (a step in the mesh)
+        # (widening less than the bridge toward the face, so the wings still stand out beside them)
+        wall_widen = 1.0 + 0.6 * np.clip(dorsum_z - z, 0.0, 1.5)
+        wall = sdf.round_cone(
+            np.column_stack([x * 1.5 / wall_widen, y, z]),
+            (0.0, a.nasion[1] - 0.8, a.nasion[2] - 1.0),
+            (0.0, ty + 0.25, tz - 1.1),
+            0.7,
+            0.8,
+        )
+        d = sdf.smin(d, wall, 0.65)
         d = sdf.smin(d, sdf.ellipsoid(m, (0.28, ty + 0.12, tz - 0.05), (0.62, 0.62, 0.72)), 0.5)
         alar_y = ty - 0.62 * p.nose_length
-        ala_c = (1.05 * nw, alar_y, tz - 1.3)
-        d = sdf.smin(d, sdf.ellipsoid(m, ala_c, (0.55 * nw, 0.5, 0.72)), 0.7)
+        d = sdf.smin(d, self.ala(m), 0.7)
         d = sdf.smin(d, sdf.ellipsoid(pts, (0.0, alar_y - 0.05, tz - 1.55), (1.0 * nw, 0.45, 1.1)), 0.6)
         # (no carved alar-facial groove: the rays cannot see under the wing's overhang, so any groove there
         # meshed as stretched slivers on top of the wing; the texture shades the crease instead)
@@ -317,14 +373,17 @@ class HeadField:
         d = sdf.ssub(d, self.nostrils(pts), 0.12)
 
         # Lips: bent ellipsoids following the teeth arch, split by a groove along the lip line.
-        hw = a.mouth_half_width
         bend = self._bend(pts)
         upper, lower = self.lips(pts)
         d = sdf.smin(d, upper, 0.4)
         d = sdf.smin(d, lower, 0.4)
-        d = sdf.ssub(d, sdf.slot(bend, (0.0, my, mz), hw * 0.92, 1.1, 0.1), 0.18)
+        d = sdf.ssub(d, self.lip_line(pts), 0.18)
+        # the chin pad between the lower lip and the chin (the muzzle alone leaves a deep notch there)
+        d = sdf.smin(d, sdf.ellipsoid(pts, (0.0, my - 1.9 * lf, mz - 1.9), (2.0, 1.0 * lf, 1.4)), 0.8)
         # philtrum groove and the fold between lower lip and chin
-        d = sdf.ssub(d, sdf.ellipsoid(pts, (0.0, my + 1.25 * lf, mz - 0.1), (0.28, 0.6 * lf, 0.2)), 0.3)
-        d = sdf.ssub(d, sdf.ellipsoid(bend, (0.0, my - 1.5 * lf, mz - 0.6), (1.8, 0.5, 0.3)), 0.6)
+        d = sdf.ssub(d, sdf.ellipsoid(pts, (0.0, my + 1.25 * lf, mz + 0.28), (0.28, 0.6 * lf, 0.2)), 0.3)
+        # (a cigar, not a flat ellipsoid: a flat ellipsoid's distance estimate is far too small off its
+        # mid-plane and carves a plateau into the chin)
+        d = sdf.ssub(d, sdf.ellipsoid(bend, (0.0, my - 1.75 * lf, mz - 0.2), (1.7, 0.45, 0.45)), 0.5)
 
         return d

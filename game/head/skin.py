@@ -117,7 +117,7 @@ def lid_margin(an: Anatomy, c: Array, s: Array) -> tuple[float, Array]:
     corner sits `canthal_tilt` higher than the inner one (the texture paints the lash line along it)."""
     p = an.p
     half_w = 1.28 * an.eye_radius / 1.2
-    up = 0.47 * p.eye_opening  # the upper lid covers the top of the iris, as in a relaxed gaze
+    up = 0.41 * p.eye_opening  # the upper lid covers the top of the iris, as in a relaxed gaze
     down = 0.4 * p.eye_opening
     h = np.where(
         s > 0, up * s * np.abs(s) ** 0.35 * (1.0 - 0.12 * c), down * s * np.abs(s) ** 0.6 * (1.0 + 0.1 * c)

@@ -101,10 +101,12 @@ def skin_textures(
     brow = inside * np.clip(0.45 + 0.75 * streak, 0.0, 1.0)
     col = _mix(col, (0.27, 0.19, 0.14), 0.8 * brow)
 
-    # shaved beard shadow: the grey-blue cast of stubble below a line from the nose's side up to the
-    # sideburns, in front of the ears, fading down the neck (the lips are painted over it below)
-    beard_line = an.subnasale[1] + 0.2 + 0.62 * np.clip(mirror[..., 0] - 1.5, 0.0, 6.0)
-    beard = np.clip((beard_line - P[..., 1]) / 0.9, 0.0, 1.0)
+    # shaved beard shadow: the grey-blue cast of stubble below the cheek line, which runs from the
+    # sideburns down and forward to the mouth corners (the upper cheek stays bare), plus the moustache
+    # over the upper lip; in front of the ears, fading down the neck (the lips are painted over it below)
+    side_line = -1.5 + (an.mouth[1] + 1.2 + 1.5) * np.clip((P[..., 2] - 2.0) / 6.5, 0.0, 1.0)
+    moustache = an.subnasale[1] + 0.2 - 2.0 * np.clip(mirror[..., 0] - 1.8, 0.0, 1.0)
+    beard = np.clip((np.maximum(side_line, moustache) - P[..., 1]) / 1.4, 0.0, 1.0)
     beard *= np.clip((P[..., 2] - (an.ear[2] + 1.0)) / 1.2, 0.0, 1.0)
     beard *= np.clip((P[..., 1] - (an.chin[1] - 2.5)) / 1.5, 0.0, 1.0)
     beard = ndimage.gaussian_filter(beard, 5.0, mode="nearest") * (0.75 + 0.25 * np.clip(pores + 0.5, 0, 1))
@@ -118,7 +120,8 @@ def skin_textures(
     ax = np.abs(flat[:, 0])
     top = np.clip((flat[:, 1] - (my + 0.3)) / 0.3, 0.0, 1.0)
     bow = 0.13 * np.exp(-(((ax - 0.5) / 0.38) ** 2)) - 0.1 * np.exp(-((ax / 0.2) ** 2))
-    lipd = np.minimum(upper - top * bow, lower).reshape(shape)
+    # the rolled margins next to the lip line are red too, however the lip bodies blend into the skin there
+    lipd = np.minimum(np.minimum(upper - top * bow, lower), fld.lip_line(flat) - 0.3).reshape(shape)
     corners = np.clip((hw * 0.98 - np.abs(P[..., 0])) / 0.35, 0.0, 1.0)  # vermilion ends at the corners
     lip = np.clip((0.1 - lipd) / 0.14, 0.0, 1.0) * (P[..., 2] > mz - 2.5) * corners
     lip = ndimage.gaussian_filter(lip, 1.0, mode="nearest")
@@ -159,6 +162,12 @@ def skin_textures(
     alar_y = ty - 0.62 * an.p.nose_length
     crease = _gauss(mirror, (1.6 * nw, alar_y + 0.1, tz - 2.4), (0.25, 0.55, 0.6))
     col *= (1.0 - 0.22 * crease)[..., None]
+    # the alar groove: where the wing's top and back edge meet the nose's side wall and the cheek (the rays
+    # cannot see under the wing's overhang, so the groove is painted, not carved)
+    ala_d = fld.ala(mirror.reshape(-1, 3)).reshape(shape)
+    above_back = np.clip((P[..., 1] - alar_y + 0.25) / 0.3, 0.0, 1.0) + np.clip((tz - 2.0 - P[..., 2]) / 0.3, 0.0, 1.0)
+    groove = np.exp(-(((ala_d - 0.06) / 0.09) ** 2)) * np.clip(above_back, 0.0, 1.0) * (mirror[..., 0] > 0.45)
+    col *= (1.0 - 0.2 * ndimage.gaussian_filter(groove, 1.0, mode="nearest"))[..., None]
     # shade in the upper-lid crease (the groove alone is shallow at this mesh density)
     lid_fold = np.exp(-((fld.lid_crease(mirror.reshape(-1, 3)).reshape(shape) / 0.1) ** 2))
     col *= (1.0 - 0.18 * lid_fold)[..., None]
