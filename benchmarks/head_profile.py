@@ -43,7 +43,7 @@ def _width(points: np.ndarray, y: float, z_cut: float) -> float:
 
 
 def _depth(points: np.ndarray, x: float, y: float) -> float:
-    band = points[(np.abs(points[:, 0] - x) < 0.3) & (np.abs(points[:, 1] - y) < 0.13)]
+    band = points[(np.abs(points[:, 0] - x) < 0.3) & (np.abs(points[:, 1] - y) < 0.2)]
     return float(band[:, 2].max()) if len(band) else float("nan")
 
 

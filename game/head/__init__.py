@@ -23,7 +23,7 @@ from game.head.params import SPECS, HeadParams, load_params, params_yaml
 from game.head.parts import Part, ear, eyeball, mouth_interior
 from game.head.shape import HeadField
 from game.head.skin import Detail, Skin, build_skin, vertex_normals
-from game.head.texture import ear_texture, eye_texture, mouth_texture, skin_textures
+from game.head.texture import ear_textures, eye_texture, mouth_texture, skin_textures
 from game.head.uv import dir_to_uv, seam_corners
 
 __all__ = [
@@ -97,12 +97,14 @@ def generate(params: HeadParams | None = None) -> HeadAsset:
     skin, fld, objects = generate_geometry(params)
     skin_obj = objects[0]
     diffuse, normal = skin_textures(fld, skin_obj.uvs[skin_obj.face_uvs], skin_obj.positions[skin_obj.faces])
+    ear_diffuse, ear_normal = ear_textures()
     textures = {
         "skin_diffuse.png": diffuse,
         "skin_normal.png": normal,
         "eye_diffuse.png": eye_texture(fld.a.eye_radius),
         "mouth_diffuse.png": mouth_texture(),
-        "ear_diffuse.png": ear_texture(),
+        "ear_diffuse.png": ear_diffuse,
+        "ear_normal.png": ear_normal,
     }
     ears = {o.name: o.positions for o in objects if o.name.startswith("ear_")}
     return HeadAsset(params, skin, fld, objects, compute_landmarks(fld, skin, ears), textures)

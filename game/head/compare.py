@@ -34,7 +34,7 @@ HEADS: tuple[tuple[str, Path | None], ...] = (
 VARIANTS: dict[str, dict[str, float]] = {
     "default": {},
     "wide jaw, square chin": {"jaw_width": 11.6, "chin_width": 1.25, "cheek_fullness": 1.3},
-    "long nose": {"nose_length": 1.2, "nose_projection": 1.2, "nose_width": 0.85},
+    "long nose": {"nose_length": 1.12, "nose_projection": 1.2, "nose_width": 0.85},
     "big eyes": {"eye_size": 1.3, "eye_opening": 1.25, "eye_separation": 6.6},
     "narrow face": {"head_width": 13.8, "jaw_width": 9.4, "cheekbones": 0.6, "forehead_width": 0.88},
 }

@@ -75,4 +75,5 @@ Kd 1.0 1.0 1.0
 Ks 0.1 0.1 0.1
 Ns 20
 map_Kd ear_diffuse.png
+map_Bump ear_normal.png
 """

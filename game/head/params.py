@@ -36,7 +36,7 @@ SPECS: tuple[ParamSpec, ...] = (
     ParamSpec("eye_opening", 1.0, 0.75, 1.25, "height of the lid opening (factor)"),
     ParamSpec("eye_depth", 0.0, -0.4, 0.4, "how deep the eyes sit in their sockets (cm, + deeper)"),
     ParamSpec("canthal_tilt", 0.15, -0.1, 0.4, "outer eye corner height above the inner corner (cm)"),
-    ParamSpec("nose_length", 1.0, 0.85, 1.2, "nasion to tip vertical length (factor)"),
+    ParamSpec("nose_length", 1.0, 0.85, 1.12, "nasion to tip vertical length (factor)"),
     ParamSpec("nose_width", 1.0, 0.8, 1.3, "width of the nostril wings (factor)"),
     ParamSpec("nose_projection", 1.0, 0.8, 1.2, "how far the nose tip stands out (factor)"),
     ParamSpec("cheekbones", 1.0, 0.5, 1.5, "prominence of the cheekbones (factor)"),
@@ -47,7 +47,7 @@ SPECS: tuple[ParamSpec, ...] = (
     ParamSpec("jaw_width", 10.4, 9.4, 11.6, "distance between the jaw angles (cm)"),
     ParamSpec("chin_projection", 0.0, -0.5, 0.5, "chin forward (+) or receding (-) (cm)"),
     ParamSpec("chin_width", 1.0, 0.8, 1.25, "width of the chin (factor)"),
-    ParamSpec("neck_width", 12.0, 10.0, 12.5, "neck width (cm)"),
+    ParamSpec("neck_width", 11.4, 10.0, 12.5, "neck width (cm)"),
     ParamSpec("neck_length", 6.0, 5.5, 9.0, "visible neck below the jaw (cm)"),
     ParamSpec("ear_size", 1.0, 0.85, 1.15, "ear size (factor)"),
 )
@@ -79,7 +79,7 @@ class HeadParams:
     jaw_width: float = 10.4
     chin_projection: float = 0.0
     chin_width: float = 1.0
-    neck_width: float = 12.0
+    neck_width: float = 11.4
     neck_length: float = 6.0
     ear_size: float = 1.0
 

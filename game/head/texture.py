@@ -121,13 +121,18 @@ def skin_textures(
     top = np.clip((flat[:, 1] - (my + 0.3)) / 0.3, 0.0, 1.0)
     bow = 0.13 * np.exp(-(((ax - 0.5) / 0.38) ** 2)) - 0.1 * np.exp(-((ax / 0.2) ** 2))
     # the rolled margins next to the lip line are red too, however the lip bodies blend into the skin there
-    lipd = np.minimum(np.minimum(upper - top * bow, lower), fld.lip_line(flat) - 0.3).reshape(shape)
+    line = fld.lip_line(flat)
+    lipd = np.minimum(np.minimum(upper - top * bow, lower), line - 0.3).reshape(shape)
     corners = np.clip((hw * 0.98 - np.abs(P[..., 0])) / 0.35, 0.0, 1.0)  # vermilion ends at the corners
     lip = np.clip((0.1 - lipd) / 0.14, 0.0, 1.0) * (P[..., 2] > mz - 2.5) * corners
     lip = ndimage.gaussian_filter(lip, 1.0, mode="nearest")
     col = _mix(col, (0.7, 0.34, 0.33), 0.75 * lip * (0.92 + 0.08 * fine))
     inner = np.clip((mz - 0.3 - P[..., 2]) / 0.3, 0.0, 1.0) * _gauss(P, (0.0, my, mz - 1.0), (hw * 0.8, 0.9, 1.5))
     col = _mix(col, (0.36, 0.13, 0.13), 0.9 * inner * corners)
+    # the commissures: the lip line ends in a little shadowed fold, not in a lit pocket
+    at_corner = np.exp(-(((np.abs(P[..., 0]) - hw * 0.95) / (0.18 * hw)) ** 2))
+    fold = np.exp(-((line.reshape(shape) / 0.12) ** 2)) * at_corner
+    col *= (1.0 - 0.35 * ndimage.gaussian_filter(fold, 1.0, mode="nearest"))[..., None]
 
     # lid margins and the inner corners pinker; nostrils dark inside
     eye_d = np.linalg.norm(mirror - np.asarray(an.eye), axis=-1)
@@ -140,7 +145,7 @@ def skin_textures(
     ray /= np.linalg.norm(ray, axis=1, keepdims=True) + 1e-12
     nd = np.min([fld.nostrils(flat - k * ray) for k in (0.0, 0.1, 0.25, 0.45)], axis=0).reshape(shape)
     nost = np.clip((0.3 - nd) / 0.25, 0.0, 1.0) ** 1.5
-    col = _mix(col, (0.2, 0.09, 0.08), 0.95 * nost)
+    col = _mix(col, (0.28, 0.14, 0.12), 0.85 * nost)
     col = _mix(col, (0.08, 0.03, 0.03), 0.9 * np.clip(-nd / 0.15, 0.0, 1.0))
     # lash lines: dark along the upper lid margin (lashes seen from the front), fainter along the lower one
     lat = mirror[..., 0] - ex
@@ -242,16 +247,22 @@ def mouth_texture(size: int = 64) -> Image.Image:
     return Image.fromarray(np.clip(col * 255.0 + 0.5, 0, 255).astype(np.uint8), "RGB")
 
 
-def ear_texture(size: int = 128) -> Image.Image:
-    """The ears' colour: the skin's tone, a little redder toward the rim (ears are thin and well supplied
-    with blood), with the skin's mottling. Both faces of an ear share it (see parts.ear)."""
+def ear_textures(size: int = 256) -> tuple[Image.Image, Image.Image]:
+    """The ears' colour and normal map: the skin's tone, a little redder toward the rim (ears are thin and
+    well supplied with blood), with the skin's mottling and pores. Both faces of an ear share them (see
+    parts.ear). The ear's UV square spans about 3.8 x 7 cm, so the pores are ~40 cells across."""
     g = (np.arange(size) + 0.5) / size
     uu, vv = np.meshgrid(g, 1.0 - g)
     rim = np.clip((np.hypot((uu - 0.5) / 0.48, (vv - 0.5) / 0.48) - 0.55) / 0.45, 0.0, 1.0)
+    shape = (size, size)
     col = np.empty((size, size, 3))
     col[...] = (0.86, 0.66, 0.55)
-    col *= (1.0 + 0.035 * fractal((size, size), 4, 3, SEED + 20) + 0.015 * fractal((size, size), 24, 2, SEED + 21))[
-        ..., None
-    ]
+    col *= (1.0 + 0.035 * fractal(shape, 4, 3, SEED + 20) + 0.015 * fractal(shape, 24, 2, SEED + 21))[..., None]
     col = _mix(col, (0.84, 0.49, 0.46), 0.1 + 0.2 * rim)
-    return Image.fromarray(np.clip(col * 255.0 + 0.5, 0, 255).astype(np.uint8), "RGB")
+    diffuse = Image.fromarray(np.clip(col * 255.0 + 0.5, 0, 255).astype(np.uint8), "RGB")
+    h = 0.3 * fractal(shape, 40, 2, SEED + 22, gain=0.7)
+    gy, gx = np.gradient(h)
+    n = np.stack([-0.35 * gx, 0.35 * gy, np.ones(shape)], axis=-1)
+    n /= np.linalg.norm(n, axis=-1, keepdims=True)
+    normal = Image.fromarray(np.clip((n * 0.5 + 0.5) * 255.0 + 0.5, 0, 255).astype(np.uint8), "RGB")
+    return diffuse, normal
