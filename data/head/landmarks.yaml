@@ -45,7 +45,7 @@
 #   neck_base                centre of the neck cut (inner point)
 #   eye_radius               eyeball radius (a number, not a point)
 
-forehead_center: [0.0000, 5.5003, 9.0004]
+forehead_center: [0.0000, 5.4737, 8.9643]
 glabella: [0.0000, 1.6069, 9.8563]
 nasion: [0.0000, 0.6541, 9.7579]
 brow_R_inner: [-1.6282, 1.8073, 9.6762]

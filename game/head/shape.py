@@ -220,11 +220,12 @@ class HeadField:
         # brows (forehead slope), so the forehead can be upright or sloping without moving the face.
         front = sdf.smoothstep(-3.0, 7.0, z)
         cz = SKULL_FRONT - p.head_length / 2.0
+        # (the vault also leans back above the brows: the crown sits behind the ears, as ICT's does)
         c = np.column_stack(
             [
                 x / (1.0 + (p.forehead_width - 1.0) * front),
                 y,
-                z + 0.13 * p.forehead_slope * np.maximum(y - 1.0, 0.0) * front,
+                z + 0.13 * p.forehead_slope * np.maximum(y - 1.0, 0.0) * front + 0.1 * np.maximum(y - 5.0, 0.0),
             ]
         )
         top = p.crown_height

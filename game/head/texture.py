@@ -71,6 +71,11 @@ def skin_textures(
     )
     red = np.clip(red * (1.0 + 0.3 * blotch), 0.0, 1.0)
     col = _mix(col, (0.84, 0.49, 0.46), 0.42 * red)
+    # the thin skin below the eyes and at their inner corners is darker and cooler (veins show through)
+    under_eye = _gauss(mirror, (ex - 0.2, ey - 1.0, ez + 1.0), (1.1, 0.45, 0.9)) + 0.6 * _gauss(
+        mirror, (ex - 1.3, ey - 0.2, ez + 0.6), (0.35, 0.35, 0.6)
+    )
+    col = _mix(col, (0.62, 0.46, 0.45), 0.3 * np.clip(under_eye, 0.0, 1.0))
 
     # short-cropped scalp hair above a hairline
     hairline = (
@@ -83,6 +88,10 @@ def skin_textures(
     scalp = np.maximum(scalp, behind_ear * np.clip((np.abs(P[..., 0]) - 3.0), 0, 1))
     scalp = ndimage.gaussian_filter(scalp, 6.0, mode="nearest")
     col = _mix(col, (0.36, 0.27, 0.22), 0.45 * scalp * (0.75 + 0.25 * pores))
+    # a few small moles and freckles: an even skin reads as painted
+    rng_spots = np.random.default_rng(SEED + 4)
+    spots = ndimage.gaussian_filter((rng_spots.random(shape) > 0.999992).astype(float), 1.2, mode="wrap")
+    col = _mix(col, (0.5, 0.33, 0.26), np.clip(spots * 8.0, 0.0, 0.45) * (1.0 - scalp))
 
     # brows: a tapered arch above each eye, with stroke-like streaks
     bx = mirror[..., 0]
@@ -229,6 +238,9 @@ def eye_texture(eye_radius: float, size: int = 256) -> Image.Image:
     w_pupil = np.clip((pupil_r - r) / 0.005, 0, 1)
     col = _mix(col, (0.02, 0.02, 0.02), w_pupil)
     col = _mix(col, (0.3, 0.2, 0.2), np.clip((r - 0.62) / 0.1, 0, 1))
+    # the upper lid's shadow on the eye in a level gaze (r is the angle from the front pole over pi, so the
+    # lid margin ~20 degrees above the pole is at 2 dy ~ 0.11)
+    col *= (1.0 - 0.3 * np.clip((2.0 * dy - 0.03) / 0.08, 0.0, 1.0))[..., None]
     return Image.fromarray(np.clip(col * 255.0 + 0.5, 0, 255).astype(np.uint8), "RGB")
 
 
