@@ -25,7 +25,6 @@ SKULL_FRONT = 9.6
 # the shear that makes its back rim stand away from the head (cm per cm toward the back)
 EAR_TILT = np.radians(14.0)
 EAR_FLARE = 0.3
-EAR_SINK = 0.05  # how far the ear's centre sits inside the skull's side (its front edge is buried deeper)
 
 
 @dataclass(frozen=True)
@@ -86,11 +85,12 @@ class HeadField:
         self.params = params
         self.a = anatomy(params)
         # the ears are set into the skull where it actually is (the skin field has no ears, so this is the
-        # skull's side at the ear's height), whatever the head's width and the face's parameters
+        # skull's side at the ear's height), whatever the head's width and the face's parameters; the ear
+        # frame's shear buries its front edge and lets the back rim stand free
         _, ey, ez = self.a.ear
         xs = np.linspace(3.0, 11.0, 1601)
         outside = self(np.column_stack([xs, np.full_like(xs, ey), np.full_like(xs, ez)])) > 0.0
-        self.a = replace(self.a, ear=(float(xs[np.argmax(outside)]) - EAR_SINK, ey, ez))
+        self.a = replace(self.a, ear=(float(xs[np.argmax(outside)]), ey, ez))
 
     def bounds(self) -> tuple[Array, Array]:
         """A box that holds the whole skin above the neck cut with a wide margin (ray marching starts on it)."""
@@ -232,7 +232,7 @@ class HeadField:
         cy = 2.6  # widest at the parietals, well above the eyes (a lower centre gives an egg-shaped head)
         # squared-off front outline: an ellipsoid's sides fall in too early above the temples and the head
         # then reads as a narrow egg
-        d = sdf.squircle_ellipsoid(c, (0.0, cy, cz), (p.head_width / 2.0, top - cy, p.head_length / 2.0), 2.5)
+        d = sdf.squircle_ellipsoid(c, (0.0, cy, cz), (p.head_width / 2.0, top - cy, p.head_length / 2.0), 2.25)
 
         # Neck: an elliptic column, blended wide so nape and throat flow into skull and jaw.
         nz = a.neck_centre_z

@@ -135,7 +135,7 @@ def skin_textures(
     corners = np.clip((hw * 0.98 - np.abs(P[..., 0])) / 0.35, 0.0, 1.0)  # vermilion ends at the corners
     lip = np.clip((0.1 - lipd) / 0.14, 0.0, 1.0) * (P[..., 2] > mz - 2.5) * corners
     lip = ndimage.gaussian_filter(lip, 1.0, mode="nearest")
-    col = _mix(col, (0.7, 0.34, 0.33), 0.75 * lip * (0.92 + 0.08 * fine))
+    col = _mix(col, (0.7, 0.36, 0.35), 0.62 * lip * (0.92 + 0.08 * fine))
     inner = np.clip((mz - 0.3 - P[..., 2]) / 0.3, 0.0, 1.0) * _gauss(P, (0.0, my, mz - 1.0), (hw * 0.8, 0.9, 1.5))
     col = _mix(col, (0.36, 0.13, 0.13), 0.9 * inner * corners)
     # the commissures: the lip line ends in a little shadowed fold, not in a lit pocket
