@@ -13,19 +13,12 @@ Array = np.ndarray
 
 
 def ellipsoid(p: Array, centre: tuple[float, float, float], radii: tuple[float, float, float]) -> Array:
-    """Approximate (bound-like) distance to an axis-aligned ellipsoid (Inigo Quilez's k0*(k0-1)/k1).
-
-    Inside, that estimate falls back to 0 at the centre, so an ellipsoid carved out of a surface near its
-    centre left a flat plateau; there the bound (k0-1)*min(radii) (the gap between the scaled ellipsoids
-    k0 and 1) takes over.
-    """
-    r = np.asarray(radii)
-    q = (p - np.asarray(centre)) / r
+    """Approximate (bound-like) distance to an axis-aligned ellipsoid (Inigo Quilez's k0*(k0-1)/k1)."""
+    q = (p - np.asarray(centre)) / np.asarray(radii)
     k0 = np.sqrt(np.einsum("ij,ij->i", q, q))
-    q2 = q / r
+    q2 = q / np.asarray(radii)
     k1 = np.sqrt(np.einsum("ij,ij->i", q2, q2)) + 1e-12
-    outside = k0 * (k0 - 1.0) / k1
-    return np.where(k0 < 1.0, np.minimum(outside, (k0 - 1.0) * r.min()), outside)
+    return k0 * (k0 - 1.0) / k1
 
 
 def slot(p: Array, centre: tuple[float, float, float], half_x: float, half_z: float, half_y: float) -> Array:

@@ -383,8 +383,8 @@ class HeadField:
         d = sdf.smin(d, sdf.ellipsoid(pts, (0.0, my - 1.9 * lf, mz - 1.9), (2.0, 1.0 * lf, 1.4)), 0.8)
         # philtrum groove and the fold between lower lip and chin
         d = sdf.ssub(d, sdf.ellipsoid(pts, (0.0, my + 1.25 * lf, mz + 0.28), (0.28, 0.6 * lf, 0.2)), 0.3)
-        # (a cigar, not a flat ellipsoid: a flat ellipsoid's distance estimate is far too small off its
-        # mid-plane and carves a plateau into the chin)
+        # (only the back of each groove body dips under the skin: one centred on the skin cut right
+        # through the chin pad and left a flat-bottomed pit)
         d = sdf.ssub(d, sdf.ellipsoid(bend, (0.0, my - 1.75 * lf, mz - 0.2), (1.7, 0.45, 0.45)), 0.5)
 
         return d
