@@ -380,7 +380,7 @@ class HeadField:
         d = sdf.smin(d, lower, 0.4)
         d = sdf.ssub(d, self.lip_line(pts), 0.18)
         # the chin pad between the lower lip and the chin (the muzzle alone leaves a deep notch there)
-        d = sdf.smin(d, sdf.ellipsoid(pts, (0.0, my - 1.9 * lf, mz - 1.9), (2.0, 1.0 * lf, 1.4)), 0.8)
+        d = sdf.smin(d, sdf.ellipsoid(pts, (0.0, my - 1.9 * lf, mz - 1.9), (1.6, 1.0 * lf, 1.4)), 1.4)
         # philtrum groove and the fold between lower lip and chin
         d = sdf.ssub(d, sdf.ellipsoid(pts, (0.0, my + 1.25 * lf, mz + 0.28), (0.28, 0.6 * lf, 0.2)), 0.3)
         # (only the back of each groove body dips under the skin: one centred on the skin cut right

@@ -159,7 +159,7 @@ def _mouth_spec(an: Anatomy, n: int) -> _RingSpec:
     gap = 0.09 * np.sin(t) * np.abs(np.sin(t)) ** 0.2 * (1.0 - np.cos(t) ** 2) ** 0.5
     ring0 = np.column_stack([a0 * np.cos(t), gap])
     return _BentRingSpec(
-        "mouth", zp, ring0, centre, (a0 + 1.35, 1.45 * lf, 2.3 * lf), MOUTH_RING_STEPS, t, 1.0, bend
+        "mouth", zp, ring0, centre, (a0 + 1.35, 1.45 * lf, 3.2 * lf), MOUTH_RING_STEPS, t, 1.0, bend
     )
 
 
@@ -205,17 +205,27 @@ def _fibonacci_dirs(n: int, towards: Array, squeeze: float) -> Array:
 
 
 def _dense_patches(an: Anatomy) -> list[tuple[Callable[[Array], Array], float]]:
-    """(inside(dirs) -> mask, density factor) for the nose."""
-    nose_c = np.array([0.0, 0.5 * (an.nasion[1] + an.subnasale[1]) - 0.3])
-    nose_a = np.array([1.9 * an.p.nose_width + 0.4, 0.5 * (an.nasion[1] - an.subnasale[1]) + 0.9])
+    """(inside(dirs) -> mask, density factor) for the nose, and a band around the mouth's O-grid: its outer
+    ring is much denser than the spread, and fans of long triangles between the two shaded as a serrated edge
+    across the chin."""
 
-    def nose(d: Array) -> Array:
-        ok = d[:, 2] > 0.3
-        t = (9.0 - RAY_CENTRE[2]) / np.where(ok, d[:, 2], 1.0)
-        q = (RAY_CENTRE[:2] + t[:, None] * d[:, :2] - nose_c) / nose_a
-        return ok & (np.einsum("ij,ij->i", q, q) < 1.0)
+    def ellipse(centre: tuple[float, float], axes: tuple[float, float]) -> Callable[[Array], Array]:
+        c, a = np.array(centre), np.array(axes)
 
-    return [(nose, 6.0)]
+        def inside(d: Array) -> Array:
+            ok = d[:, 2] > 0.3
+            t = (9.0 - RAY_CENTRE[2]) / np.where(ok, d[:, 2], 1.0)
+            q = (RAY_CENTRE[:2] + t[:, None] * d[:, :2] - c) / a
+            return ok & (np.einsum("ij,ij->i", q, q) < 1.0)
+
+        return inside
+
+    nose = ellipse(
+        (0.0, 0.5 * (an.nasion[1] + an.subnasale[1]) - 0.3),
+        (1.9 * an.p.nose_width + 0.4, 0.5 * (an.nasion[1] - an.subnasale[1]) + 0.9),
+    )
+    mouth = ellipse((0.0, an.mouth[1] - 0.6), (an.mouth_half_width + 2.2, 3.2 * an.p.lower_face))
+    return [(nose, 6.0), (mouth, 3.5)]
 
 
 def _eyeball_hit(dirs: Array, centre: Array, radius: float) -> tuple[Array, Array]:
@@ -300,9 +310,11 @@ def build_skin(params: HeadParams, detail: Detail | None = None) -> tuple[Skin, 
     # long slivers (stair-stepped shading). A denser lattice replaces the spread there.
     patches = _dense_patches(an)
     dense = [bg[~np.any([inside(bg) for inside, _ in patches], axis=0)]]
-    for inside, factor in patches:
+    for k, (inside, factor) in enumerate(patches):
         fine = _fibonacci_dirs(int(n_bg * factor), face_dir, 0.5)
-        dense.append(fine[inside(fine)])
+        # where patches overlap, the first one's lattice is kept
+        taken = np.any([earlier(fine) for earlier, _ in patches[:k]], axis=0) if k else np.zeros(len(fine), bool)
+        dense.append(fine[inside(fine) & ~taken])
     bg = np.concatenate(dense)
     keep = np.ones(len(bg), bool)
     for sp in specs:
