@@ -155,7 +155,7 @@ class HeadField:
         arch = np.sqrt(np.clip(1.0 - u * u, 0.0, 1.0))
         height = 0.3 + 0.6 * arch
         radial = np.sqrt(np.einsum("ij,ij->i", v, v)) - (self.a.lid_radius + 0.04)
-        tube = np.hypot(v[:, 1] - height, radial) - 0.1 * (0.3 + 0.7 * arch)
+        tube = np.hypot(v[:, 1] - height, radial) - (0.13 * arch - 0.03)  # fades out before the corners
         # nothing past the corners or behind the eye
         return tube + 2.0 * np.maximum(np.abs(u) - 1.0, 0.0) + 2.0 * np.maximum(0.3 - v[:, 2], 0.0)
 

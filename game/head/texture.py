@@ -169,8 +169,8 @@ def skin_textures(
     lash_up = np.clip(1.0 - np.abs(hy - h_up - 0.02) / 0.07, 0.0, 1.0) * front * taper
     lash_up = np.maximum(lash_up, margin * (hy > 0.1) * taper)
     lash_low = np.clip(1.0 - np.abs(hy - h_low + 0.01) / 0.04, 0.0, 1.0) * front * taper
-    lashes = ndimage.gaussian_filter(np.maximum(lash_up, 0.45 * lash_low), 0.7, mode="nearest")
-    col = _mix(col, (0.13, 0.09, 0.08), 0.9 * lashes)
+    lashes = ndimage.gaussian_filter(np.maximum(lash_up, 0.3 * lash_low), 0.9, mode="nearest")
+    col = _mix(col, (0.13, 0.09, 0.08), 0.75 * lashes)
     # a little shade in the alar crease and the nasolabial fold
     nw = an.p.nose_width
     alar_y = ty - 0.62 * an.p.nose_length
