@@ -26,6 +26,18 @@ def _gauss(p: Array, centre: tuple[float, float, float] | Array, sigma: float | 
     return np.exp(-0.5 * np.einsum("...j,...j->...", d, d))
 
 
+def _rgb(col: Array) -> Image.Image:
+    return Image.fromarray(np.clip(col * 255.0 + 0.5, 0, 255).astype(np.uint8), "RGB")
+
+
+def _normal_map(h: Array, strength: float = 0.35) -> Image.Image:
+    """Tangent-space normal map of a height field (image rows point down, along -v)."""
+    gy, gx = np.gradient(h)
+    n = np.stack([-strength * gx, strength * gy, np.ones(h.shape)], axis=-1)
+    n /= np.linalg.norm(n, axis=-1, keepdims=True)
+    return _rgb(n * 0.5 + 0.5)
+
+
 def texel_positions(corner_uv: Array, corner_pos: Array, size: int) -> Array:
     """Skin position seen by each texel (size x size x 3, row 0 = top = v 1), from the mesh triangles."""
     return rasterize(corner_uv, corner_pos, size)
@@ -187,7 +199,7 @@ def skin_textures(
     col *= (1.0 - 0.18 * lid_fold)[..., None]
 
     col *= (1.0 + 0.02 * pores * detail)[..., None]
-    diffuse = Image.fromarray(np.clip(col * 255.0 + 0.5, 0, 255).astype(np.uint8), "RGB")
+    diffuse = _rgb(col)
 
     # normal map from a height field: pores, brow hair, vertical lip lines, faint forehead lines
     h = 0.3 * pores + 0.15 * fine
@@ -200,12 +212,7 @@ def skin_textures(
     h += 0.5 * forehead * np.sin(P[..., 1] * 2 * np.pi / 0.9 + 1.5 * blotch)
     h = h * (1.0 - scalp) + scalp * 0.6 * pores
     h = h * detail
-    gy, gx = np.gradient(h)
-    strength = 0.35
-    n = np.stack([-strength * gx, strength * gy, np.ones(shape)], axis=-1)  # row axis points down (-v)
-    n /= np.linalg.norm(n, axis=-1, keepdims=True)
-    normal = Image.fromarray(np.clip((n * 0.5 + 0.5) * 255.0 + 0.5, 0, 255).astype(np.uint8), "RGB")
-    return diffuse, normal
+    return diffuse, _normal_map(h)
 
 
 def eye_texture(eye_radius: float, size: int = 256) -> Image.Image:
@@ -241,7 +248,7 @@ def eye_texture(eye_radius: float, size: int = 256) -> Image.Image:
     # the upper lid's shadow on the eye in a level gaze (r is the angle from the front pole over pi, so the
     # lid margin ~20 degrees above the pole is at 2 dy ~ 0.11)
     col *= (1.0 - 0.3 * np.clip((2.0 * dy - 0.03) / 0.08, 0.0, 1.0))[..., None]
-    return Image.fromarray(np.clip(col * 255.0 + 0.5, 0, 255).astype(np.uint8), "RGB")
+    return _rgb(col)
 
 
 def mouth_texture(size: int = 64) -> Image.Image:
@@ -256,7 +263,7 @@ def mouth_texture(size: int = 64) -> Image.Image:
     tongue = (uu > 0.5) & (vv <= 0.5)
     col[teeth] = (0.9, 0.87, 0.78)
     col[tongue] = (0.68, 0.33, 0.33)
-    return Image.fromarray(np.clip(col * 255.0 + 0.5, 0, 255).astype(np.uint8), "RGB")
+    return _rgb(col)
 
 
 def ear_textures(size: int = 256) -> tuple[Image.Image, Image.Image]:
@@ -271,10 +278,4 @@ def ear_textures(size: int = 256) -> tuple[Image.Image, Image.Image]:
     col[...] = (0.86, 0.66, 0.55)
     col *= (1.0 + 0.035 * fractal(shape, 4, 3, SEED + 20) + 0.015 * fractal(shape, 24, 2, SEED + 21))[..., None]
     col = _mix(col, (0.84, 0.49, 0.46), 0.1 + 0.2 * rim)
-    diffuse = Image.fromarray(np.clip(col * 255.0 + 0.5, 0, 255).astype(np.uint8), "RGB")
-    h = 0.3 * fractal(shape, 40, 2, SEED + 22, gain=0.7)
-    gy, gx = np.gradient(h)
-    n = np.stack([-0.35 * gx, 0.35 * gy, np.ones(shape)], axis=-1)
-    n /= np.linalg.norm(n, axis=-1, keepdims=True)
-    normal = Image.fromarray(np.clip((n * 0.5 + 0.5) * 255.0 + 0.5, 0, 255).astype(np.uint8), "RGB")
-    return diffuse, normal
+    return _rgb(col), _normal_map(0.3 * fractal(shape, 40, 2, SEED + 22, gain=0.7))
