@@ -289,7 +289,7 @@ class HeadField:
             1.6,
         )
         # the skin of the upper lip, sloping forward from under the nose to the red lip
-        sx, sy, sz = a.subnasale
+        _, sy, sz = a.subnasale
         # (flattened across: a round tube stood out as a ridge down the middle of the lip)
         lip_skin = sdf.round_cone(
             np.column_stack([x * 0.5, y, z]), (0.0, sy - 0.2, sz - 1.1), (0.0, my + 0.8 * lf, mz - 0.8), 1.1, 1.0

@@ -307,7 +307,8 @@ def build_skin(params: HeadParams, detail: Detail | None = None) -> tuple[Skin, 
     n_bg = detail.count(11000, 800)
     bg = _fibonacci_dirs(n_bg, face_dir, 0.5)
     # The nose's sides stand almost parallel to the rays, so an even spread of directions samples them with
-    # long slivers (stair-stepped shading). A denser lattice replaces the spread there.
+    # long slivers (stair-stepped shading); around the mouth's O-grid the spread is too sparse for its outer
+    # ring. Denser lattices replace the spread there (see _dense_patches).
     patches = _dense_patches(an)
     dense = [bg[~np.any([inside(bg) for inside, _ in patches], axis=0)]]
     for k, (inside, factor) in enumerate(patches):

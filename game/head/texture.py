@@ -19,6 +19,9 @@ from game.head.skin import lid_margin
 Array = np.ndarray
 SKIN_SIZE = 1024
 SEED = 20240613
+# the skin's base tone and the flush of its redder parts (lips, cheeks, nose, ears share them)
+SKIN_TONE = (0.86, 0.66, 0.55)
+FLUSH = (0.84, 0.49, 0.46)
 
 
 def _gauss(p: Array, centre: tuple[float, float, float] | Array, sigma: float | Array) -> Array:
@@ -67,7 +70,7 @@ def skin_textures(
     pores = fractal(shape, 384, 2, SEED + 2, gain=0.7)
 
     col = np.empty(P.shape)
-    col[...] = (0.86, 0.66, 0.55)
+    col[...] = SKIN_TONE
     col *= (1.0 + 0.035 * blotch + 0.015 * fine)[..., None]
 
     ex, ey, ez = an.eye
@@ -82,7 +85,7 @@ def skin_textures(
         + 0.25 * _gauss(mirror, (ex, ey, ez + 1.3), (1.5, 1.0, 1.0))
     )
     red = np.clip(red * (1.0 + 0.3 * blotch), 0.0, 1.0)
-    col = _mix(col, (0.84, 0.49, 0.46), 0.42 * red)
+    col = _mix(col, FLUSH, 0.42 * red)
     # the thin skin below the eyes and at their inner corners is darker and cooler (veins show through)
     under_eye = _gauss(mirror, (ex - 0.2, ey - 1.0, ez + 1.0), (1.1, 0.45, 0.9)) + 0.6 * _gauss(
         mirror, (ex - 1.3, ey - 0.2, ez + 0.6), (0.35, 0.35, 0.6)
@@ -125,7 +128,7 @@ def skin_textures(
     # shaved beard shadow: the grey-blue cast of stubble below the cheek line, which runs from the
     # sideburns down and forward to the mouth corners (the upper cheek stays bare), plus the moustache
     # over the upper lip; in front of the ears, fading down the neck (the lips are painted over it below)
-    side_line = -1.5 + (an.mouth[1] + 1.2 + 1.5) * np.clip((P[..., 2] - 2.0) / 6.5, 0.0, 1.0)
+    side_line = -1.5 + (my + 1.2 + 1.5) * np.clip((P[..., 2] - 2.0) / 6.5, 0.0, 1.0)
     moustache = an.subnasale[1] + 0.2 - 2.0 * np.clip(mirror[..., 0] - 1.8, 0.0, 1.0)
     beard = np.clip((np.maximum(side_line, moustache) - P[..., 1]) / 1.4, 0.0, 1.0)
     beard *= np.clip((P[..., 2] - (an.ear[2] + 1.0)) / 1.2, 0.0, 1.0)
@@ -275,7 +278,7 @@ def ear_textures(size: int = 256) -> tuple[Image.Image, Image.Image]:
     rim = np.clip((np.hypot((uu - 0.5) / 0.48, (vv - 0.5) / 0.48) - 0.55) / 0.45, 0.0, 1.0)
     shape = (size, size)
     col = np.empty((size, size, 3))
-    col[...] = (0.86, 0.66, 0.55)
+    col[...] = SKIN_TONE
     col *= (1.0 + 0.035 * fractal(shape, 4, 3, SEED + 20) + 0.015 * fractal(shape, 24, 2, SEED + 21))[..., None]
-    col = _mix(col, (0.84, 0.49, 0.46), 0.1 + 0.2 * rim)
+    col = _mix(col, FLUSH, 0.1 + 0.2 * rim)
     return _rgb(col), _normal_map(0.3 * fractal(shape, 40, 2, SEED + 22, gain=0.7))
