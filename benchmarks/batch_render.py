@@ -41,11 +41,12 @@ def _mimika_worker(count: int, barrier, out: str, queue, fast: bool = False) -> 
     import numpy as np
 
     from benchmarks.synthetic import DEFAULT_SCENE
+    from engine.ecs.runtime import make_app
+    from engine.ecs.world import contraction, names
     from engine.gl.context import create_window
+    from engine.gl.offscreen import render_offscreen
     from engine.gl.systems import add_gl_systems
-    from engine.runtime import make_app, render_offscreen
-    from engine.scene import load_scene
-    from engine.world import contraction, names
+    from engine.scene.build import load_scene
     from game.screenshots import encode
 
     scene = load_scene(DEFAULT_SCENE)
@@ -78,7 +79,7 @@ def _pyrender_worker(count: int, barrier, out: str, queue) -> None:
     import trimesh
 
     from benchmarks.synthetic import default_scene
-    from engine.world import camera
+    from engine.ecs.world import camera
     from game.screenshots import encode
 
     scene = default_scene()
@@ -86,7 +87,7 @@ def _pyrender_worker(count: int, barrier, out: str, queue) -> None:
     tm = trimesh.Trimesh(mesh.rest, mesh.triangles, process=False)
     prs = pyrender.Scene(bg_color=[0.2, 0.2, 0.22, 1.0], ambient_light=[0.2, 0.2, 0.2])
     prs.add(pyrender.Mesh.from_trimesh(tm, smooth=True))
-    from engine.runtime import make_app
+    from engine.ecs.runtime import make_app
 
     app = make_app(scene)  # only for the same orbit camera as mimika's
     cam = camera()

@@ -1,7 +1,7 @@
 """Does Blender open mimika's glTF with working shape keys? (python -m benchmarks.blender_gltf_check)
 
 Exports the scene (default: the bundled head) to .glb, computes mimika's positions for one expression with
-engine.evaluate, then runs Blender headless (Debian package ``blender``; benchmarks/blender_gltf_import.py) to
+engine.deform.evaluate, then runs Blender headless (Debian package ``blender``; benchmarks/blender_gltf_import.py) to
 import the file, set the expression's weight set from the file's extras on the shape keys and compare Blender's
 evaluated vertices with mimika's. Not part of the tests: installing Blender is slow. Result: docs/export.md.
 """
@@ -19,10 +19,10 @@ from pathlib import Path
 
 import numpy as np
 
-from engine.evaluate import evaluate
-from engine.export.head_gltf import UNIT_METRES, contractions_for, export_glb
+from engine.deform.evaluate import evaluate
 from engine.export.morph import scene_influence
-from engine.scene import load_scene
+from engine.export.scene_gltf import UNIT_METRES, contractions_for, export_glb
+from engine.scene.build import load_scene
 
 ROOT = Path(__file__).resolve().parents[1]
 SCRIPT = Path(__file__).with_name("blender_gltf_import.py")

@@ -1,7 +1,7 @@
 """Figure 1: per-frame CPU cost of changing every contraction, GPU path vs CPU recompute + upload.
 
 GPU path (what the editor does): rotation uniforms + ``Renderer.set_deformation`` (M floats) + ``Renderer.draw``.
-Baseline: ``engine.evaluate.evaluate`` (the sparse numpy twin: positions and normals, the same output as the
+Baseline: ``engine.deform.evaluate.evaluate`` (the sparse numpy twin: positions and normals, the same output as the
 shader) + expanding to render vertices + glBufferSubData of both + drawing with a plain shader.
 Each frame starts with an idle pipeline (glFinish, untimed). Three clocks per frame:
 - **API-only**: the same calls, but every glDrawElements draws 0 indices — what our code and the driver's
@@ -22,8 +22,8 @@ from pyglet import gl
 from benchmarks import synthetic
 from benchmarks.glplain import PlainMesh
 from benchmarks.harness import Goal, Section, Stat, Table, ratio
-from engine.camera import OrbitCamera
-from engine.evaluate import evaluate, rotation_uniforms
+from engine.deform.evaluate import evaluate, rotation_uniforms
+from engine.geometry.camera import OrbitCamera
 from engine.gl.framebuffer import Offscreen
 from engine.gl.renderer import Renderer
 

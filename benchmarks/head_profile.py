@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from engine.objfile import read_obj
+from engine.geometry.objfile import read_obj
 
 ROOT = Path(__file__).resolve().parents[1]
 ICT_OBJ = ROOT.parent / "shared" / "data" / "ict_facekit" / "generic_neutral_mesh.obj"

@@ -18,10 +18,10 @@ from pathlib import Path
 import numpy as np
 from scipy.optimize import minimize_scalar
 
-from engine.evaluate import evaluate
-from engine.influence import pack
-from engine.mesh import face_normal_sums
-from engine.scene import load_scene
+from engine.deform.evaluate import evaluate
+from engine.deform.influence import pack
+from engine.geometry.mesh import face_normal_sums
+from engine.scene.build import load_scene
 
 ROOT = Path(__file__).resolve().parents[1]
 SCENE = ROOT / "tests" / "scenes" / "ict.yaml"

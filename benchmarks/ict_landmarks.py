@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
-from engine.objfile import read_obj
+from engine.geometry.objfile import read_obj
 
 ROOT = Path(__file__).resolve().parents[1]
 ICT = ROOT.parent / "shared" / "data" / "ict_facekit"

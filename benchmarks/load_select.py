@@ -2,8 +2,8 @@
 
 Load: a fresh interpreter per run (benchmarks/probe_load.py), so caches do not flatter it; interpreter start
 and imports are shown apart. Selection: 50 rectangle/triangle zones tiled over the face of the 1M-position
-synthetic head, built by the real zone kernels (engine.deformers: candidate gather, frame change, the
-vectorised 2D + depth test of engine.selection, the displacement). The baseline does the same inside/depth tests
+synthetic head, built by the real zone kernels (engine.deform.zone: candidate gather, frame change, the
+vectorised 2D + depth test of the zone kinds, the displacement). The baseline does the same inside/depth tests
 with a per-vertex Python loop on a random subset of positions, extrapolated linearly to all of them (the
 loop's cost is exactly linear in vertices × zones); its masks are checked against the vectorised ones.
 """
@@ -22,9 +22,10 @@ import numpy as np
 
 from benchmarks import synthetic
 from benchmarks.harness import Goal, Section, Stat, Table, ratio, repeat
-from engine.deformers import BuildContext
-from engine.scene import build_deformer, load_scene_spec
-from engine.selection import select
+from engine.deform.registry import REGISTRY, BuildContext
+from engine.deform.zone import depth_mask
+from engine.scene.build import build_deformer
+from engine.scene.spec import load_scene_spec
 
 ROOT = Path(__file__).resolve().parents[1]
 ZONES = 50
@@ -69,7 +70,7 @@ def _points(corners: list[list[float]]) -> str:
 
 
 def _loop_masks(coords: np.ndarray, zones: list[tuple[str, np.ndarray]]) -> np.ndarray:
-    """The same tests as engine.selection, one vertex and one zone at a time in plain Python."""
+    """The same tests as the zone kinds, one vertex and one zone at a time in plain Python."""
     out = np.zeros((len(zones), len(coords)), dtype=bool)
     pts = coords.tolist()
     for z, (shape, corners) in enumerate(zones):
@@ -105,7 +106,7 @@ def selection(size: int, runs: int, subset: int) -> dict:
              for d in spec.deformers]
 
     def vector_masks() -> list[np.ndarray]:
-        return [select(shape, coords, corners) for shape, corners in zones]
+        return [REGISTRY[shape].inside(coords, corners) & depth_mask(coords, corners, 0.0) for shape, corners in zones]
 
     masks = repeat(vector_masks, runs)
     build = repeat(lambda: [build_deformer(d, ctx) for d in spec.deformers], runs)

@@ -48,9 +48,9 @@ def _loop(window, frames: int, draw) -> list[float]:
 
 def editor(frames: int, width: int, height: int) -> list[float]:
     from benchmarks.synthetic import DEFAULT_SCENE
-    from engine.ecs import System
-    from engine.scene import load_scene
-    from engine.world import contraction, names
+    from engine.ecs.app import System
+    from engine.ecs.world import contraction, names
+    from engine.scene.build import load_scene
     from game.editor import Editor
 
     scene = load_scene(DEFAULT_SCENE)
@@ -86,7 +86,7 @@ def bare(frames: int, width: int, height: int) -> list[float]:
     from pyglet.graphics.shader import Shader, ShaderProgram
 
     from benchmarks.synthetic import default_scene
-    from engine.camera import OrbitCamera
+    from engine.geometry.camera import OrbitCamera
     from engine.gl.context import create_window
 
     scene = default_scene()

@@ -17,7 +17,7 @@ def main(scene_path: str, width: int, height: int) -> None:
     from engine.gl.context import use_headless
 
     use_headless(True)
-    from engine.scene import load_scene
+    from engine.scene.build import load_scene
 
     t_import = time.perf_counter()
     scene = load_scene(scene_path)
@@ -26,8 +26,9 @@ def main(scene_path: str, width: int, height: int) -> None:
 
     window = create_window(16, 16, visible=False, samples=0)
     t_context = time.perf_counter()
+    from engine.ecs.runtime import make_app
+    from engine.gl.offscreen import render_offscreen
     from engine.gl.systems import add_gl_systems
-    from engine.runtime import make_app, render_offscreen
 
     app = make_app(scene)
     add_gl_systems(app)

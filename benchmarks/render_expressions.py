@@ -17,12 +17,12 @@ use_headless(True)
 def main(argv: list[str] | None = None) -> int:
     from PIL import Image, ImageDraw
 
-    from engine.expressions import apply_face
+    from engine.ecs.runtime import make_app
+    from engine.ecs.world import apply_face, camera
     from engine.gl.context import create_window
+    from engine.gl.offscreen import render_offscreen
     from engine.gl.systems import add_gl_systems
-    from engine.runtime import make_app, render_offscreen
-    from engine.scene import load_scene
-    from engine.world import camera
+    from engine.scene.build import load_scene
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("scene", type=Path)

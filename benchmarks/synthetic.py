@@ -3,7 +3,7 @@
 Heads: the bundled head, midpoint-subdivided until it has at least the target count, then cropped to the
 target count of positions nearest a point in front of the face (so every size is a face, not a random
 patch). Muscles: Waters-like linear pulls, each moving a fixed fraction of the vertices (the figure quoted for
-Blender's shape keys used ~3 %: 5k of 164k), with a cosine falloff; ADD bases, as engine.muscles produces.
+Blender's shape keys used ~3 %: 5k of 164k), with a cosine falloff; ADD bases, as the muscle kinds produce.
 """
 
 from __future__ import annotations
@@ -13,10 +13,11 @@ from pathlib import Path
 
 import numpy as np
 
-from engine.basis import ADD, Basis
-from engine.influence import Influence, pack
-from engine.mesh import DrawGroup, MeshData, face_normal_sums, frame_matrix, normalize
-from engine.objfile import Material
+from engine.core.numeric import normalize
+from engine.deform.basis import ADD, Basis
+from engine.deform.influence import Influence, pack
+from engine.geometry.mesh import DrawGroup, MeshData, face_normal_sums, frame_matrix
+from engine.geometry.objfile import Material
 
 ROOT = Path(__file__).resolve().parents[1]
 DEFAULT_SCENE = ROOT / "data" / "default.yaml"
@@ -25,7 +26,7 @@ COVERAGE = 0.03  # fraction of the vertices each synthetic muscle moves
 
 @cache
 def default_scene():
-    from engine.scene import load_scene
+    from engine.scene.build import load_scene
 
     return load_scene(DEFAULT_SCENE)
 

@@ -14,7 +14,7 @@ import numpy as np
 import yaml
 
 from benchmarks.ict_landmarks import sphere_fit
-from engine.objfile import read_obj
+from engine.geometry.objfile import read_obj
 
 ROOT = Path(__file__).resolve().parents[1]
 ICT_MARKS = ROOT / "tests" / "scenes" / "ict_landmarks.yaml"

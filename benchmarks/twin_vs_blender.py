@@ -20,7 +20,7 @@ import numpy as np
 
 from benchmarks import synthetic
 from benchmarks.harness import Goal, Section, Stat, Table, ratio
-from engine.evaluate import evaluate, evaluate_positions
+from engine.deform.evaluate import evaluate, evaluate_positions
 
 SCRIPT = Path(__file__).with_name("blender_shapekeys.py")
 GOAL_RATIO = 20.0

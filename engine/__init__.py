@@ -1,4 +1,3 @@
-"""mimika's generic engine: ECS, meshes, scene loading, selection, deformation kernels, GL glue, plugins.
-
-Nothing in this package knows about faces; the face editor lives in ``game``.
+"""mimika's engine, in layers that import only downward (docs/architecture.md, enforced by tests/test_style.py):
+core < geometry < deform < face < scene < ecs < gl, export. Nothing here knows about the editor (``game``).
 """

@@ -18,9 +18,10 @@ from pathlib import Path
 import numpy as np
 from PIL import Image
 
-from engine.animation import Timeline
-from engine.errors import UsageError
-from engine.yamlio import atomic_write_bytes
+from engine.core.errors import UsageError
+from engine.core.yamlio import atomic_write_bytes
+from engine.face.animation import Timeline
+from game.options import check_output, check_pattern, parse_number
 
 CLIP_SUFFIXES = (".gif", ".mp4")
 TURNTABLE_SECONDS = 4.0  # one turn, when there is no timeline to set the length
@@ -52,11 +53,10 @@ def animation_frames(app, shot: Shot, size: tuple[int, int], samples: int,
                      base_pose: Callable[[], object] = lambda: None) -> Iterator[np.ndarray]:
     """RGBA frames of ``app`` (a running app with GL systems). ``base_pose`` sets the still part of the face
     (command-line expression, AUs, --set) before each frame's animated contractions are applied on top."""
-    from pyglet import gl
-
-    from engine.components import Viewport
+    from engine.ecs.components import Viewport
+    from engine.ecs.world import camera, set_contraction
     from engine.gl.framebuffer import Offscreen
-    from engine.world import camera, set_contraction
+    from engine.gl.offscreen import render_into
 
     cam = camera()
     yaw0 = cam.yaw
@@ -68,9 +68,7 @@ def animation_frames(app, shot: Shot, size: tuple[int, int], samples: int,
             for name, value in values.items():
                 set_contraction(name, value)
             cam.yaw = yaw0 + yaw
-            target.bind()
-            app.step(1 / shot.fps)
-            gl.glFinish()
+            render_into(app, target, 1 / shot.fps)
             yield target.read()
     finally:
         target.delete()
@@ -150,13 +148,9 @@ def render_clip(app, shot: Shot, out: str, size: tuple[int, int], samples: int,
 
 def check_clip(args, out: Path, clip: bool) -> None:
     """Option checks of ``render`` for a clip (.gif/.mp4) or a turntable, before any scene is loaded."""
-    from game.cli import check_output, parse_number
-
     if clip:
         check_output(out, "--out", CLIP_SUFFIXES)
     else:
-        from game.faces import check_pattern
-
         check_pattern(args.out)
     if args.fps is not None:
         parse_number(args.fps, "--fps", 1, 120)
@@ -167,8 +161,7 @@ def check_clip(args, out: Path, clip: bool) -> None:
 
 
 def render_command_clip(app, args, size: tuple[int, int], base_pose: Callable[[], object]) -> str:
-    from engine.components import SceneState
-    from game.cli import parse_number
+    from engine.ecs.components import SceneState
 
     facs = app.get(SceneState).scene.spec.facs
     timeline = Timeline.load(args.animate, facs) if args.animate is not None else None

@@ -6,16 +6,17 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
-from engine.components import KeyEvents, KeyState, RenderSettings, SceneState, Viewport
-from engine.ecs import App
-from engine.errors import MimikaError
-from engine.expressions import EXPRESSION_PREFIX, apply_face, save_expression
-from engine.plugins import add_plugins
-from engine.reload import ReloadStatus, SceneWatcher
-from engine.runtime import make_app
-from engine.scene import Scene
-from engine.systems import deformers
-from engine.world import camera, contraction, reset
+from engine.core.errors import MimikaError
+from engine.ecs.app import App
+from engine.ecs.components import KeyEvents, KeyState, RenderSettings, SceneState, Viewport
+from engine.ecs.plugins import add_plugins
+from engine.ecs.reload import ReloadStatus, SceneWatcher
+from engine.ecs.runtime import make_app
+from engine.ecs.systems import deformers
+from engine.ecs.world import apply_face, camera, contraction, reset
+from engine.face.facs import EXPRESSION_PREFIX
+from engine.face.save import save_expression
+from engine.scene.build import Scene
 from game.keymap import BUILTIN_KEYS, reserved
 
 
@@ -104,7 +105,7 @@ class Editor:
         self.pyglet.clock.schedule_once(lambda _dt: self.window.close(), 0)
 
     def _screenshot(self) -> None:
-        from engine.runtime import render_offscreen
+        from engine.gl.offscreen import render_offscreen
         from game.screenshots import save_screenshot
 
         pixels = render_offscreen(self.app, self.viewport.width, self.viewport.height, frames=1, dt=0.0)

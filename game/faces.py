@@ -5,15 +5,17 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from engine.errors import UsageError, did_you_mean
-from engine.expressions import EXPRESSION_PREFIX, Facs, apply_face, parse_assignments
+from engine.core.errors import UsageError, did_you_mean
+from engine.ecs.world import apply_face
+from engine.face.facs import EXPRESSION_PREFIX, Facs
+from game.options import check_pattern, parse_assignment
 
 
 def face_terms(expressions: list[str], units: list[str], facs: Facs) -> dict[str, float]:
     """Terms for the engine from the two options, each name checked against the scene's library."""
     terms: dict[str, float] = {}
     for text in expressions:
-        name, value = parse_assignments(text, "--expression")
+        name, value = parse_assignment(text, "--expression", default=1.0)
         if name not in facs.expressions:
             known = ", ".join(facs.expressions) or "none (the scene has no 'expressions')"
             raise UsageError(f"unknown expression '{name}'{did_you_mean(name, facs.expressions)}; known: {known}",
@@ -21,7 +23,7 @@ def face_terms(expressions: list[str], units: list[str], facs: Facs) -> dict[str
         terms[EXPRESSION_PREFIX + name] = terms.get(EXPRESSION_PREFIX + name, 0.0) + value
     au_names = facs.au_terms()
     for text in units:
-        name, value = parse_assignments(text, "--au")
+        name, value = parse_assignment(text, "--au", default=1.0)
         if name not in au_names:
             known = ", ".join(facs.action_units) or "none (the scene has no 'action_units')"
             raise UsageError(f"unknown action unit '{name}'{did_you_mean(name, au_names)}; known: {known} "
@@ -32,25 +34,6 @@ def face_terms(expressions: list[str], units: list[str], facs: Facs) -> dict[str
 
 def pose(facs: Facs, terms: dict[str, float]) -> None:
     apply_face(facs, terms, lambda term, message: UsageError(message, "--au"))
-
-
-def check_pattern(pattern: str) -> Path:
-    """``frames/frame_%04d.png``: a printf-style frame number and an image suffix; the folder is created."""
-    try:
-        first = pattern % 0
-    except (TypeError, ValueError):
-        raise UsageError(f"with --animate, --out needs one frame-number field such as %04d, got '{pattern}'",
-                         "--out") from None
-    if first == pattern % 1:
-        raise UsageError(f"with --animate, --out needs a frame-number field such as %04d, got '{pattern}'", "--out")
-    path = Path(first)
-    if path.suffix.lower() not in (".png", ".jpg", ".jpeg"):
-        raise UsageError(f"the file name must end in .png or .jpg, got '{pattern}'", "--out")
-    try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise UsageError(f"cannot create folder '{path.parent}': {exc.strerror}", "--out") from None
-    return path
 
 
 def progress(done: int, total: int, width: int = 30) -> None:
@@ -68,10 +51,10 @@ def render_animation(app, facs: Facs, timeline_path: str, pattern: str, width: i
                      samples: int, base: dict[str, float], fixed: list[tuple[str, float]]) -> int:
     """Render every frame of a timeline to ``pattern % frame``; ``base`` terms and ``fixed`` --set values are
     held on top of the animation. Returns the number of frames written."""
-    from engine.animation import Timeline
-    from engine.runtime import render_offscreen
-    from engine.world import set_contraction
-    from engine.yamlio import atomic_write_bytes
+    from engine.core.yamlio import atomic_write_bytes
+    from engine.ecs.world import set_contraction
+    from engine.face.animation import Timeline
+    from engine.gl.offscreen import render_offscreen
     from game.screenshots import encode
 
     timeline = Timeline.load(timeline_path, facs)
@@ -82,7 +65,7 @@ def render_animation(app, facs: Facs, timeline_path: str, pattern: str, width: i
         for name, value in values.items():
             set_contraction(name, value)
         for name, value in fixed:
-            set_contraction(name, value)
+            set_contraction(name, value, "--set")
         pixels = render_offscreen(app, width, height, samples=samples)
         out = Path(pattern % frame)
         try:

@@ -1,6 +1,6 @@
 """One headless GL context, app and framebuffer that render many faces: animations, turntables, dataset workers.
 
-``engine.runtime.render_offscreen`` makes a framebuffer per call; rendering thousands of frames, this keeps one
+``engine.gl.offscreen.render_offscreen`` makes a framebuffer per call; rendering thousands of frames, this keeps one
 and only changes contractions and the camera between frames (the influence is uploaded once).
 """
 
@@ -10,7 +10,7 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from engine.scene import Scene
+from engine.scene.build import Scene
 
 
 class HeadlessRenderer:
@@ -20,12 +20,12 @@ class HeadlessRenderer:
         from engine.gl.context import use_headless
 
         use_headless(True)
-        from engine.components import RenderSettings, Viewport
+        from engine.ecs.components import RenderSettings, Viewport
+        from engine.ecs.runtime import make_app
+        from engine.ecs.world import camera
         from engine.gl.context import create_window
         from engine.gl.framebuffer import Offscreen
         from engine.gl.systems import add_gl_systems
-        from engine.runtime import make_app
-        from engine.world import camera
 
         self.scene = scene
         self.window = create_window(16, 16, visible=False, samples=0)
@@ -41,12 +41,12 @@ class HeadlessRenderer:
 
     def set_face(self, values: Mapping[str, float]) -> None:
         """Contractions from neutral (deformers not named go to 0); each is clamped to its range."""
-        from engine import world
+        from engine.ecs.world import reset, set_contraction
 
         self.app.activate()
-        world.reset()
+        reset()
         for name, value in values.items():
-            world.set_contraction(name, value)
+            set_contraction(name, value)
 
     def set_view(self, yaw: float | None = None, pitch: float | None = None, distance: float | None = None,
                  background: tuple[float, float, float] | None = None) -> None:
@@ -59,11 +59,9 @@ class HeadlessRenderer:
 
     def render(self) -> np.ndarray:
         """RGBA (H, W, 4) uint8 of the current face and view."""
-        from pyglet import gl
+        from engine.gl.offscreen import render_into
 
-        self.target.bind()
-        self.app.step(1 / 60)
-        gl.glFinish()
+        render_into(self.app, self.target)
         return self.target.read()
 
     def close(self) -> None:

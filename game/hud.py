@@ -7,8 +7,8 @@ import textwrap
 
 import pyglet
 
-from engine.components import RenderSettings
-from engine.scene import DeformerSpec
+from engine.ecs.components import RenderSettings
+from engine.scene.spec import DeformerSpec
 
 MAX_UNKEYED = 8  # muscles without keys are listed only while they move, at most this many
 HELP = [

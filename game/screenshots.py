@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 from PIL import Image
 
-from engine.yamlio import default_file_mode
+from engine.core.yamlio import default_file_mode
 
 
 def encode(pixels: np.ndarray, suffix: str) -> bytes:

@@ -4,8 +4,9 @@ from __future__ import annotations
 
 import math
 
-from engine.ecs import App, System
-from engine.world import names, set_contraction
+from engine.deform.registry import ZONES, DeformerType
+from engine.ecs.app import App, System
+from engine.ecs.world import names, set_contraction
 
 
 class SineBrows(System):
@@ -45,3 +46,11 @@ class BadOrder(System):
 
 def not_a_system() -> object:
     return object()
+
+
+def _rectangle_again(params, ctx):
+    raise AssertionError("never built: the kind is refused at registration")
+
+
+# A deformer plugin whose kind takes a built-in name: refused when loaded, the built-in stays.
+TAKEN_NAME = DeformerType("rectangle", ZONES, {}, _rectangle_again, "a second rectangle")

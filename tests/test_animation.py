@@ -4,10 +4,11 @@ from __future__ import annotations
 
 import pytest
 
-from engine.animation import EASINGS, Timeline
-from engine.errors import SceneError
-from engine.expressions import Facs, load_facs
-from engine.yamlio import parse_yaml
+from engine.core.errors import SceneError
+from engine.core.yamlio import parse_yaml
+from engine.face.animation import EASINGS, Timeline
+from engine.face.facs import Facs
+from engine.face.library import load_facs
 
 
 @pytest.fixture

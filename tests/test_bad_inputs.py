@@ -3,7 +3,7 @@ message that names the file and line (or the option) and what was expected, and 
 
 Cases run in-process through ``game.cli.main`` (fast); those marked ``subprocess: true`` also run as a real
 ``python -m game`` to prove the exit status the shell sees. A sample of the scene-file cases is replayed as live
-edits of a running scene (engine.reload) to show the editor's HUD gets the same message instead of a crash.
+edits of a running scene (engine.ecs.reload) to show the editor's HUD gets the same message instead of a crash.
 """
 
 from __future__ import annotations
@@ -115,10 +115,10 @@ def test_live_reload_shows_the_corpus_errors(tmp_path):
     import os
     import time
 
-    from engine.reload import ReloadStatus, SceneWatcher
-    from engine.runtime import make_app
-    from engine.scene import load_scene
-    from engine.world import names
+    from engine.ecs.reload import ReloadStatus, SceneWatcher
+    from engine.ecs.runtime import make_app
+    from engine.ecs.world import names
+    from engine.scene.build import load_scene
     from game.keymap import reserved
 
     cases = _live_cases()

@@ -31,7 +31,7 @@ def test_face_option_errors_exit_2_without_traceback(tmp_path):
     r = mimika("render", SCENE, "--out", out, "--au", "AU12Q=0.5")
     assert r.returncode == 2 and "--au: unknown action unit 'AU12Q' (did you mean 'AU12'?)" in r.stderr
     r = mimika("render", SCENE, "--out", out, "--au", "AU12=lots")
-    assert r.returncode == 2 and "--au: intensity 'lots'" in r.stderr
+    assert r.returncode == 2 and "--au AU12: expected a number, got 'lots'" in r.stderr
 
 
 def test_animate_writes_every_frame_and_reports_timeline_errors(tmp_path):

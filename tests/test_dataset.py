@@ -14,8 +14,8 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from engine.errors import SceneError
-from engine.scene import load_scene_spec
+from engine.core.errors import SceneError
+from engine.scene.spec import load_scene_spec
 from game.dataset.sampling import load_config, sample
 from tests.conftest import DEFAULT_SCENE, ROOT
 from tests.test_cli import assert_user_error, mimika

@@ -1,4 +1,4 @@
-"""Export: glTF morph targets read back with pygltflib match engine.evaluate; OBJ; GIF/MP4 clips; CLI errors.
+"""Export: glTF morph targets read back with pygltflib match engine.deform.evaluate; OBJ; GIF/MP4 clips; CLI errors.
 
 The glTF is decoded here with pygltflib and a few lines of numpy (sparse accessors included), and the weights of
 the non-linear targets are computed from the rules documented in docs/export.md and stored in the file — not
@@ -16,12 +16,12 @@ import pygltflib
 import pytest
 from PIL import Image, ImageSequence
 
-from engine.animation import Timeline
-from engine.evaluate import evaluate
-from engine.export.head_gltf import contractions_for, export_glb
+from engine.deform.evaluate import evaluate
 from engine.export.morph import scene_influence
-from engine.objfile import read_obj
-from engine.scene import load_scene
+from engine.export.scene_gltf import contractions_for, export_glb
+from engine.face.animation import Timeline
+from engine.geometry.objfile import read_obj
+from engine.scene.build import load_scene
 from tests.conftest import DEFAULT_SCENE
 from tests.helpers import grid_scene
 from tests.test_cli import assert_user_error, mimika

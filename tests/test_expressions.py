@@ -6,10 +6,11 @@ from pathlib import Path
 
 import pytest
 
-from engine.errors import SceneError, UsageError
-from engine.expressions import load_facs, save_expression
-from engine.scene import load_scene_spec
-from engine.yamlio import load_yaml, parse_yaml
+from engine.core.errors import MimikaError, SceneError, UsageError
+from engine.core.yamlio import load_yaml, parse_yaml
+from engine.face.library import load_facs
+from engine.face.save import save_expression
+from engine.scene.spec import load_scene_spec
 
 ROOT = Path(__file__).resolve().parents[1]
 DEFORMERS = ["zyg_R", "zyg_L", "jaw", "brow_R", "brow_L", "procerus"]
@@ -48,11 +49,11 @@ def test_resolve_sums_terms_and_sides(tmp_path):
 
 def test_unknown_terms_suggest(tmp_path):
     facs = facs_from(tmp_path)
-    with pytest.raises(UsageError, match="did you mean 'AU12'"):
+    with pytest.raises(MimikaError, match="did you mean 'AU12'"):
         facs.resolve({"AU12X": 1})
-    with pytest.raises(UsageError, match="has no sides"):
+    with pytest.raises(MimikaError, match="has no sides"):
         facs.resolve({"AU26L": 1})
-    with pytest.raises(UsageError, match="unknown expression 'jy'.*did you mean 'joy'"):
+    with pytest.raises(MimikaError, match="unknown expression 'jy'.*did you mean 'joy'"):
         facs.resolve({"expression jy": 1})
 
 

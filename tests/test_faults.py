@@ -19,9 +19,10 @@ import pytest
 import yaml
 from PIL import Image
 
-from engine.errors import GLUnavailableError, MimikaError, SceneError
-from engine.expressions import save_expression
-from engine.scene import load_scene, load_scene_spec
+from engine.core.errors import GLUnavailableError, MimikaError, SceneError
+from engine.face.save import save_expression
+from engine.scene.build import load_scene
+from engine.scene.spec import load_scene_spec
 from game.cli import main
 from game.screenshots import save_screenshot
 from tests.conftest import ROOT
@@ -46,7 +47,7 @@ def enospc(*_args, **_kwargs):
 @pytest.fixture
 def report_to_capsys(monkeypatch, capsys):
     """app.report logs through a handler bound to the stderr of import time; point it at capsys's."""
-    from engine.ecs import log
+    from engine.ecs.app import log
 
     for handler in log.handlers:
         if type(handler) is logging.StreamHandler:  # ours, not pytest's own capture handlers
@@ -130,14 +131,14 @@ def test_screenshot_into_an_unusable_folder_reports(editor, tmp_path):
 
 
 def test_saving_a_face_on_a_full_disk_keeps_the_old_file(editor, tmp_path, monkeypatch):
-    import engine.yamlio
-    from engine.world import set_contraction
+    import engine.core.yamlio
+    from engine.ecs.world import set_contraction
 
     faces = tmp_path / "faces.yaml"
     save_expression(faces, "old", {"rect": 0.5})
     before = faces.read_bytes()
     set_contraction("rect", 0.25)
-    monkeypatch.setattr(engine.yamlio.os, "fsync", enospc)
+    monkeypatch.setattr(engine.core.yamlio.os, "fsync", enospc)
     editor._save_face()
     assert "face not saved" in editor.app.messages[-1] and "No space left" in editor.app.messages[-1]
     assert faces.read_bytes() == before and leftovers(tmp_path) == []
@@ -165,20 +166,20 @@ class _HalfWriter:
 
 
 def test_expression_save_interrupted_mid_write_keeps_the_old_file(tmp_path, monkeypatch):
-    import engine.yamlio
+    import engine.core.yamlio
 
     path = tmp_path / "faces.yaml"
     save_expression(path, "old", {"a": 1})
     before = path.read_bytes()
     real_fdopen = os.fdopen
-    monkeypatch.setattr(engine.yamlio.os, "fdopen", lambda *a, **k: _HalfWriter(real_fdopen(*a, **k)))
+    monkeypatch.setattr(engine.core.yamlio.os, "fdopen", lambda *a, **k: _HalfWriter(real_fdopen(*a, **k)))
     with pytest.raises(OSError, match="No space left"):
         save_expression(path, "new", {f"m{i}": 0.5 for i in range(200)})
     assert path.read_bytes() == before and leftovers(tmp_path) == []
 
 
 def test_expression_save_into_a_read_only_folder(tmp_path, monkeypatch):
-    import engine.yamlio
+    import engine.core.yamlio
 
     path = tmp_path / "faces.yaml"
     save_expression(path, "old", {"a": 1})
@@ -188,7 +189,7 @@ def test_expression_save_into_a_read_only_folder(tmp_path, monkeypatch):
         def denied(*_a, **_k):
             raise PermissionError(errno.EACCES, os.strerror(errno.EACCES))
 
-        monkeypatch.setattr(engine.yamlio.tempfile, "mkstemp", denied)
+        monkeypatch.setattr(engine.core.yamlio.tempfile, "mkstemp", denied)
     try:
         with pytest.raises(PermissionError):
             save_expression(path, "new", {"a": 0.5})
@@ -199,7 +200,7 @@ def test_expression_save_into_a_read_only_folder(tmp_path, monkeypatch):
 
 SAVER = """\
 import itertools, os, sys
-from engine.expressions import save_expression
+from engine.face.save import save_expression
 path, count = sys.argv[1], int(sys.argv[2])
 for line in sys.stdin:  # one forked saver per line: forking is much cheaper than starting Python 24 times
     pid = os.fork()
@@ -333,7 +334,7 @@ def test_meshes_and_textures_may_live_outside_the_scene_folder(tmp_path):
 
 
 EVIL = "from pathlib import Path\nPath(__file__).with_name('ran.txt').write_text('code ran')\n" \
-       "from engine.ecs import System\nclass Boom(System):\n    name = 'boom'\n"
+       "from engine.ecs.app import System\nclass Boom(System):\n    name = 'boom'\n"
 
 
 def test_code_named_by_a_scene_runs_only_when_trusted(tmp_path, monkeypatch, report_to_capsys):
@@ -361,12 +362,12 @@ def test_code_named_by_a_scene_runs_only_when_trusted(tmp_path, monkeypatch, rep
 @pytest.mark.parametrize(("source", "fragment"), [
     ("raise RuntimeError('broken at import')\n", "RuntimeError: broken at import"),
     ("def oops(:\n", "SyntaxError"),
-    ("from engine.ecs import System\nclass Bad(System):\n    name = 'bad'\n    def __init__(self):\n"
+    ("from engine.ecs.app import System\nclass Bad(System):\n    name = 'bad'\n    def __init__(self):\n"
      "        raise ValueError('no')\n", "ValueError: no"),
 ])
 def test_a_plugin_failing_to_load_is_left_out(tmp_path, monkeypatch, source, fragment):
-    from engine.plugins import add_plugins
-    from engine.runtime import make_app
+    from engine.ecs.plugins import add_plugins
+    from engine.ecs.runtime import make_app
 
     monkeypatch.syspath_prepend(str(tmp_path))
     module = f"broken_{abs(hash(source)) % 10_000}"
@@ -383,8 +384,8 @@ def test_a_plugin_failing_to_load_is_left_out(tmp_path, monkeypatch, source, fra
 
 
 def test_a_plugin_failing_in_stop_is_contained(tmp_path):
-    from engine.ecs import System
-    from engine.runtime import make_app
+    from engine.ecs.app import System
+    from engine.ecs.runtime import make_app
 
     class StopsBadly(System):
         name, plugin = "stops_badly", True

@@ -1,4 +1,4 @@
-"""Property-based tests: the loaders never fail with anything but engine.errors.MimikaError, and the deformation
+"""Property-based tests: the loaders never fail with anything but engine.core.errors.MimikaError, and the deformation
 keeps its promises (rest pose at zero, exact reset, order independence, no NaN) on whatever passed validation.
 
 CI runs a bounded number of examples (profile "ci"); a long run:
@@ -18,13 +18,13 @@ import yaml
 from hypothesis import HealthCheck, assume, event, given, settings
 from hypothesis import strategies as st
 
-from engine.deformers import REGISTRY
-from engine.errors import MimikaError
-from engine.evaluate import evaluate
-from engine.influence import pack
-from engine.mesh import face_normal_sums
-from engine.objfile import read_obj
-from engine.scene import Scene, load_scene
+from engine.core.errors import MimikaError
+from engine.deform.evaluate import evaluate
+from engine.deform.influence import pack
+from engine.deform.registry import REGISTRY
+from engine.geometry.mesh import face_normal_sums
+from engine.geometry.objfile import read_obj
+from engine.scene.build import Scene, load_scene
 from tests.helpers import GRID_SCENE, grid_obj
 
 settings.register_profile("ci", max_examples=60, deadline=None, derandomize=True,
@@ -79,7 +79,7 @@ keys = st.sampled_from(["Q", "A", "x", "F1", "up", "QQ", "", "HOME"])
 
 
 def value_for(kind: str, extra: dict[str, Any]) -> st.SearchStrategy:
-    """A mostly plausible value for a schema field kind (engine.schema.CHECKERS), sometimes nonsense."""
+    """A mostly plausible value for a schema field kind (engine.core.schema.CHECKERS), sometimes nonsense."""
     good = {
         "float": numbers, "int": st.integers(-2, 70), "vec3": vec3, "point": point,
         "points": st.lists(point, min_size=1, max_size=5), "range": st.lists(numbers, min_size=2, max_size=2),
@@ -258,10 +258,10 @@ def test_any_contraction_in_range_is_finite(rig, data):
 @given(data=st.data())
 def test_reset_is_exact_and_order_does_not_matter(rig, data):
     """Through the app (keys, set_contraction, reset), as the editor does it."""
-    from engine.components import DeformState
-    from engine.runtime import make_app
-    from engine.systems import contraction_vector
-    from engine.world import reset, set_contraction
+    from engine.ecs.components import DeformState
+    from engine.ecs.runtime import make_app
+    from engine.ecs.systems import contraction_vector
+    from engine.ecs.world import reset, set_contraction
 
     scene, _ = rig
     names = [d.name for d in scene.spec.deformers]

@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from engine.components import DeformState
-from engine.evaluate import evaluate, rotation_uniforms
-from engine.scene import load_scene
+from engine.deform.evaluate import evaluate, rotation_uniforms
+from engine.ecs.components import DeformState
+from engine.scene.build import load_scene
 from tests.conftest import SCENES
 from tests.helpers import grid_scene
 
@@ -15,16 +15,16 @@ TOLERANCE = 1e-4  # of the head's size
 
 
 def gpu_and_cpu(scene, contractions: np.ndarray):
+    from engine.ecs.runtime import make_app
+    from engine.ecs.world import names, set_contraction
     from engine.gl.capture import capture
     from engine.gl.systems import add_gl_systems
-    from engine.runtime import make_app
-    from engine.world import names, set_contraction
 
     app = make_app(scene)
     renderer = add_gl_systems(app)
     for name, value in zip(names(), contractions, strict=True):
         set_contraction(name, value)
-    from engine.runtime import render_offscreen
+    from engine.gl.offscreen import render_offscreen
 
     render_offscreen(app, 32, 32, samples=0)  # runs selection + deformation upload like a frame
     state = app.get(DeformState)

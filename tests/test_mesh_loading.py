@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from engine.mesh import build_mesh
-from engine.objfile import read_obj
-from engine.scene import load_scene
+from engine.geometry.mesh import build_mesh
+from engine.geometry.objfile import read_obj
+from engine.scene.build import load_scene
 from tests.conftest import SHARED, needs_shared
 from tests.helpers import GRID_SCENE, grid_obj, write
 

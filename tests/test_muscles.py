@@ -12,21 +12,15 @@ from engine.gl.context import use_headless
 
 use_headless(True)
 
-from engine.basis import ADD, ROTATE  # noqa: E402
-from engine.errors import SceneError  # noqa: E402
-from engine.evaluate import evaluate  # noqa: E402
-from engine.influence import pack  # noqa: E402
-from engine.mesh import face_normal_sums  # noqa: E402
-from engine.muscles import (  # noqa: E402
-    bulge_delta,
-    linear_delta,
-    sector_weight,
-    sheet_delta,
-    sphincter_delta,
-    waters_weights,
-)
-from engine.rotations import angles_about, jaw_weights, lid_weights  # noqa: E402
-from engine.scene import load_scene  # noqa: E402
+from engine.core.errors import SceneError  # noqa: E402
+from engine.deform.basis import ADD, ROTATE  # noqa: E402
+from engine.deform.evaluate import evaluate  # noqa: E402
+from engine.deform.influence import pack  # noqa: E402
+from engine.deform.kinds.sphincter import sector_weight, sphincter_delta  # noqa: E402
+from engine.deform.waters import bulge_delta, linear_delta, sheet_delta, waters_weights  # noqa: E402
+from engine.face.rotation import angles_about, jaw_weights, lid_weights  # noqa: E402
+from engine.geometry.mesh import face_normal_sums  # noqa: E402
+from engine.scene.build import load_scene  # noqa: E402
 
 R2 = math.sqrt(0.5)
 
@@ -310,11 +304,12 @@ def test_errors_have_file_and_line(ball_scene, tmp_path, bad, message):
 # --- GPU == CPU ---------------------------------------------------------------------------------------------
 
 def test_gpu_matches_numpy_for_every_muscle_type(ball_scene, gl_window):
-    from engine.components import DeformState
-    from engine.evaluate import rotation_uniforms
+    from engine.deform.evaluate import rotation_uniforms
+    from engine.ecs.components import DeformState
+    from engine.ecs.runtime import make_app
     from engine.gl.capture import capture
+    from engine.gl.offscreen import render_offscreen
     from engine.gl.systems import add_gl_systems
-    from engine.runtime import make_app, render_offscreen
 
     scene = load_scene(ball_scene)
     app = make_app(scene)

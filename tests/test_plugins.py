@@ -9,11 +9,11 @@ import textwrap
 
 import pytest
 
-from engine.ecs import App, System, schedule
-from engine.plugins import add_plugins
-from engine.runtime import make_app
-from engine.scene import load_scene
-from engine.world import contraction
+from engine.ecs.app import App, System, schedule
+from engine.ecs.plugins import add_plugins
+from engine.ecs.runtime import make_app
+from engine.ecs.world import contraction
+from engine.scene.build import load_scene
 from tests.conftest import ROOT
 from tests.helpers import GRID_SCENE, grid_scene
 
@@ -88,7 +88,7 @@ def test_a_crashing_plugin_is_disabled_not_fatal(grid_app, reference, name):
 
 @pytest.mark.parametrize(("reference", "fragment"), [
     ("tests.plugin_samples:BadOrder", "unknown system 'no_such_system'"),
-    ("tests.plugin_samples:not_a_system", "not an engine.ecs.System"),
+    ("tests.plugin_samples:not_a_system", "not an engine.ecs.app.System"),
     ("tests.no_such_module:X", "No module named"),
 ])
 def test_broken_plugins_are_reported_and_left_out(grid_app, reference, fragment):
@@ -98,11 +98,11 @@ def test_broken_plugins_are_reported_and_left_out(grid_app, reference, fragment)
     app.step(1 / 60)
 
 
-def _fake_distribution(folder, entry: str) -> None:
-    info = folder / "mimika_test_plugin-1.0.dist-info"
+def _fake_distribution(folder, entry: str, group: str = "mimika.systems", name: str = "sine") -> None:
+    info = folder / f"mimika_test_{name}-1.0.dist-info"
     info.mkdir(parents=True)
-    (info / "METADATA").write_text("Metadata-Version: 2.1\nName: mimika-test-plugin\nVersion: 1.0\n")
-    (info / "entry_points.txt").write_text(f"[mimika.systems]\nsine = {entry}\n")
+    (info / "METADATA").write_text(f"Metadata-Version: 2.1\nName: mimika-test-{name}\nVersion: 1.0\n")
+    (info / "entry_points.txt").write_text(f"[{group}]\n{name} = {entry}\n")
 
 
 def test_entry_point_plugins_run_in_render(tmp_path):
@@ -135,3 +135,29 @@ def test_docs_tutorial_plugin_is_about_30_lines():
     start = source.index("class SineBrows")
     end = source.index("class Crashes")
     assert len(source[start:end].strip().splitlines()) <= 30
+
+
+def test_a_broken_deformer_package_is_reported_and_the_rest_works(tmp_path):
+    """Two installed deformer packages, one that fails to import and one whose kind takes a built-in name: both
+    are reported on stderr, every other kind still works, and a scene naming the broken shape says why."""
+    site = tmp_path / "site"
+    _fake_distribution(site, "no_such_module_anywhere:ELLIPSE", "mimika.deformers", "ellipse")
+    _fake_distribution(site, "tests.plugin_samples:TAKEN_NAME", "mimika.deformers", "taken")
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), str(site)])}
+    scene = grid_scene(tmp_path)
+
+    def check(path) -> subprocess.CompletedProcess:
+        return subprocess.run([sys.executable, "-m", "game", "check", str(path)], capture_output=True, text=True,
+                              env=env, cwd=ROOT, timeout=120)
+
+    result = check(scene)
+    assert result.returncode == 0, result.stderr
+    assert ("deformer plugin 'ellipse' (no_such_module_anywhere:ELLIPSE) not loaded: ModuleNotFoundError"
+            in result.stderr)
+    assert "deformer plugin 'taken' (tests.plugin_samples:TAKEN_NAME) not loaded: ValueError: a deformer kind " \
+           "named 'rectangle' exists already" in result.stderr
+    broken = tmp_path / "broken.yaml"
+    broken.write_text(scene.read_text().replace("shape: rectangle", "shape: ellipse", 1))
+    result = check(broken)
+    assert result.returncode == 2 and "Traceback" not in result.stderr
+    assert "unknown shape 'ellipse'" in result.stderr and "no_such_module_anywhere" in result.stderr.splitlines()[-1]

@@ -8,11 +8,11 @@ import time
 import numpy as np
 import pytest
 
-from engine.components import DeformState
-from engine.reload import ReloadStatus, SceneWatcher
-from engine.runtime import make_app
-from engine.scene import load_scene
-from engine.world import contraction, names, set_contraction
+from engine.ecs.components import DeformState
+from engine.ecs.reload import ReloadStatus, SceneWatcher
+from engine.ecs.runtime import make_app
+from engine.ecs.world import contraction, names, set_contraction
+from engine.scene.build import load_scene
 from tests.helpers import GRID_SCENE, grid_scene
 
 NEW_ZONE = """\

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from engine.scene import load_scene
+from engine.scene.build import load_scene
 from tests.conftest import SCENES
 
 SIZE = 256
@@ -13,8 +13,8 @@ SIZE = 256
 
 @pytest.fixture(scope="module")
 def app_and_renderer(gl_window):
+    from engine.ecs.runtime import make_app
     from engine.gl.systems import add_gl_systems
-    from engine.runtime import make_app
 
     scene = load_scene(SCENES / "makehuman.yaml")
     app = make_app(scene)
@@ -25,8 +25,8 @@ def app_and_renderer(gl_window):
 
 
 def render(app, **values) -> np.ndarray:
-    from engine.runtime import render_offscreen
-    from engine.world import reset, set_contraction
+    from engine.ecs.world import reset, set_contraction
+    from engine.gl.offscreen import render_offscreen
 
     reset()
     for name, value in values.items():
@@ -36,12 +36,11 @@ def render(app, **values) -> np.ndarray:
 
 def screen_box(app, scene, zone: str, margin: int) -> tuple[slice, slice]:
     """Pixel rows/cols covered by the zone's outline, projected with the render camera, plus a margin."""
-    from engine.components import SceneState
-    from engine.deformers import zone_polygon
-    from engine.world import camera
+    from engine.ecs.components import SceneState
+    from engine.ecs.world import camera
 
     spec = scene.spec.deformer(zone)
-    poly = zone_polygon(spec.params, app.get(SceneState).context, spec.type)
+    poly = spec.kind.outline(spec.params, app.get(SceneState).context)
     cam = camera()
     clip = (cam.projection(1.0) @ cam.view() @ np.c_[poly, np.ones(len(poly))].T).T
     ndc = clip[:, :2] / clip[:, 3:4]
@@ -73,7 +72,7 @@ def test_reset_renders_the_neutral_image_exactly(app_and_renderer):
 
 
 def test_wireframe_and_clay_modes_differ_from_textured(app_and_renderer):
-    from engine.components import RenderSettings
+    from engine.ecs.components import RenderSettings
 
     app, _ = app_and_renderer
     settings = app.get(RenderSettings)
@@ -92,7 +91,7 @@ def test_wireframe_and_clay_modes_differ_from_textured(app_and_renderer):
 
 
 def test_zone_overlays_tint_their_regions(app_and_renderer):
-    from engine.components import RenderSettings
+    from engine.ecs.components import RenderSettings
 
     app, scene = app_and_renderer
     settings = app.get(RenderSettings)
@@ -108,7 +107,7 @@ def test_zone_overlays_tint_their_regions(app_and_renderer):
 
 def test_selected_vertices_show_as_points_inside_the_zone(app_and_renderer):
     """L in the editor: the zone in use shows its selected vertices (yellow points), and only there."""
-    from engine.components import RenderSettings
+    from engine.ecs.components import RenderSettings
 
     app, scene = app_and_renderer
     settings = app.get(RenderSettings)

@@ -6,8 +6,9 @@ from pathlib import Path
 
 import pytest
 
-from engine.errors import SceneError
-from engine.scene import load_scene, load_scene_spec
+from engine.core.errors import SceneError
+from engine.scene.build import load_scene
+from engine.scene.spec import load_scene_spec
 from tests.helpers import GRID_SCENE, grid_scene, write
 
 

@@ -36,7 +36,7 @@ def test_stem_is_sortable_and_microsecond_precise():
 
 
 def test_saved_files_get_the_usual_permissions(tmp_path):
-    from engine.yamlio import atomic_write_bytes, default_file_mode
+    from engine.core.yamlio import atomic_write_bytes, default_file_mode
 
     shot = write_new(tmp_path, "shot", ".jpg", b"x")
     atomic_write_bytes(tmp_path / "saved.yaml", b"a: 1\n")

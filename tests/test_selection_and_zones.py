@@ -5,13 +5,14 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from engine.basis import ADD, BLEND, Basis
-from engine.evaluate import evaluate
-from engine.influence import pack
-from engine.mesh import face_normal_sums
-from engine.scene import load_scene
-from engine.selection import depth_mask, in_rectangle, in_triangle, select
-from engine.zones import rectangle_delta, triangle_delta
+from engine.deform.basis import ADD, BLEND, Basis
+from engine.deform.evaluate import evaluate
+from engine.deform.influence import pack
+from engine.deform.kinds.rectangle import in_rectangle, rectangle_delta
+from engine.deform.kinds.triangle import in_triangle, triangle_delta
+from engine.deform.zone import depth_mask
+from engine.geometry.mesh import face_normal_sums
+from engine.scene.build import load_scene
 from tests.helpers import grid_scene
 
 TRI = np.array([[0.0, 0.0, 0.0], [4.0, 0.0, 0.0], [0.0, 4.0, 0.0]])
@@ -36,7 +37,7 @@ def test_depth_filter_keeps_only_the_corner_depth_range():
     pts = np.array([[0.1, 0.1, 0.0], [0.1, 0.1, -1.0], [0.1, 0.1, 0.7]], float)
     assert depth_mask(pts, corners, 0.0).tolist() == [True, False, False]
     assert depth_mask(pts, corners, 0.15).tolist() == [True, False, True]
-    assert select("triangle", pts, corners).tolist() == [True, False, False]
+    assert (in_triangle(pts, corners) & depth_mask(pts, corners, 0.0)).tolist() == [True, False, False]
 
 
 def test_rectangle_deformer_thesis_values():

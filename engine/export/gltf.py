@@ -1,6 +1,6 @@
 """A small generic binary glTF 2.0 (GLB) writer: one buffer, accessors (dense or sparse), images, JSON.
 
-Nothing here knows about faces; engine/export/head_gltf.py assembles a scene with it. Spec: Khronos glTF 2.0.
+Nothing here knows about faces; engine/export/scene_gltf.py assembles a scene with it. Spec: Khronos glTF 2.0.
 """
 
 from __future__ import annotations

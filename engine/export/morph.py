@@ -12,7 +12,7 @@ functions of the contractions (the weight sets and animation carry those weights
   touches moves by ``c_i D_i``, so it stays in the zone's own target. For each set S of ≥ 2 zones that share
   vertices, zone i gets ``NAME#blend:A+B…`` holding D_i on exactly those vertices, weight ``|c_i| c_i / Σ_S |c_j|``.
 
-So the targets evaluated with ``weights(c)`` reproduce engine.evaluate.evaluate to float32 rounding. The one
+So the targets evaluated with ``weights(c)`` reproduce engine.deform.evaluate.evaluate to float32 rounding. The one
 approximation is between samples of an animation: glTF interpolates weights linearly, the rules are not linear.
 """
 
@@ -23,10 +23,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from engine.basis import ADD, BLEND, ROTATE
-from engine.influence import Influence, pack
-from engine.mesh import face_normal_sums
-from engine.scene import Scene
+from engine.deform.basis import ADD, BLEND, ROTATE
+from engine.deform.influence import Influence, pack
+from engine.geometry.mesh import face_normal_sums
+from engine.scene.build import Scene
 
 LINEAR, BLEND_SHARE, SINE, VERSINE = "linear", "blend", "sine", "versine"
 

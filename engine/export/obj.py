@@ -11,9 +11,9 @@ from pathlib import Path
 
 import numpy as np
 
-from engine.objfile import Material
-from engine.scene import Scene
-from engine.yamlio import atomic_write_bytes
+from engine.core.yamlio import atomic_write_bytes
+from engine.geometry.objfile import Material
+from engine.scene.build import Scene
 
 
 def _mtl_block(mat: Material, textures: dict[Path, str]) -> list[str]:

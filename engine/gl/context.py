@@ -11,7 +11,7 @@ import os
 
 import pyglet
 
-from engine.errors import GLUnavailableError
+from engine.core.errors import GLUnavailableError
 
 GLX_PACKAGES = "xvfb xauth libgl1 libglx-mesa0 libgl1-mesa-dri"
 EGL_PACKAGES = "libegl1 libegl-mesa0 libgl1-mesa-dri libgl1"

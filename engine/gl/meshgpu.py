@@ -12,8 +12,8 @@ import numpy as np
 from PIL import Image
 from pyglet import gl
 
-from engine.influence import Influence
-from engine.mesh import MeshData
+from engine.deform.influence import Influence
+from engine.geometry.mesh import MeshData
 
 
 def _gen(fn) -> int:

@@ -7,9 +7,9 @@ import ctypes
 import numpy as np
 from pyglet import gl
 
+from engine.geometry.mesh import MeshData
 from engine.gl.meshgpu import GpuMesh, _buffer, _gen, upload
 from engine.gl.program import Uniforms, load_program
-from engine.mesh import MeshData
 
 INFLUENCE_UNIT, DIFFUSE_UNIT, NORMAL_UNIT = 0, 1, 2
 ZONE_COLOURS = [(0.95, 0.35, 0.25), (0.25, 0.75, 0.95), (0.35, 0.9, 0.35), (0.95, 0.8, 0.2), (0.8, 0.4, 0.95),

@@ -2,16 +2,14 @@
 
 from __future__ import annotations
 
-import esper
 import numpy as np
 
-from engine.components import DeformState, DeformZone, Muscle, RenderSettings, SceneState, Viewport
-from engine.deformers import zone_polygon
-from engine.ecs import App, System
-from engine.evaluate import rotation_uniforms
+from engine.deform.evaluate import rotation_uniforms
+from engine.ecs.app import App, System
+from engine.ecs.components import DeformState, RenderSettings, SceneState, Viewport
+from engine.ecs.systems import contraction_vector
+from engine.ecs.world import camera, deformers
 from engine.gl.renderer import Renderer
-from engine.systems import contraction_vector
-from engine.world import camera
 
 
 class DeformationSystem(System):
@@ -24,6 +22,7 @@ class DeformationSystem(System):
         self.renderer = renderer
         self.uploaded = -1
         self.highlighted: tuple[int, str | None] = (-1, None)
+        self.outline_failed: set[str] = set()
 
     def update(self, app: App, dt: float) -> None:
         state = app.get(DeformState)
@@ -43,16 +42,28 @@ class DeformationSystem(System):
 
     def _update_overlays(self, app: App) -> None:
         ctx = app.get(SceneState).context
-        polys = [zone_polygon(z.spec.params, ctx, z.spec.type)
-                 for _, z in sorted(esper.get_component(DeformZone), key=lambda e: e[1].slot)]
+        polys = []
+        for d in deformers():
+            outline = d.spec.kind.outline
+            if outline is None:
+                continue
+            try:
+                poly = np.asarray(outline(d.spec.params, ctx), dtype=np.float64)
+                if poly.ndim != 2 or poly.shape[1] != 3 or len(poly) < 3 or not np.all(np.isfinite(poly)):
+                    raise ValueError(f"expected an (n >= 3, 3) array of finite points, got shape {poly.shape}")
+                polys.append(poly)
+            except Exception as exc:  # a plugin shape's outline must not take the editor down: no overlay
+                if d.spec.name not in self.outline_failed:
+                    self.outline_failed.add(d.spec.name)
+                    app.report(f"no overlay for '{d.spec.name}': its {d.spec.kind.section.key} "
+                               f"'{d.spec.type}' outline raised {type(exc).__name__}: {exc}")
         self.renderer.set_overlays(polys)
 
 
 def selected_positions(name: str | None) -> np.ndarray:
-    for kind in (DeformZone, Muscle):
-        for _, comp in esper.get_component(kind):
-            if comp.spec.name == name and comp.basis is not None:
-                return comp.basis.index
+    for d in deformers():
+        if d.spec.name == name and d.basis is not None:
+            return d.basis.index
     return np.zeros(0, dtype=np.int64)
 
 

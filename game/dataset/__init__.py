@@ -1,11 +1,4 @@
-"""``mimika dataset``: rendered images of random, anatomically plausible AU combinations, with labels."""
+"""``mimika dataset``'s machinery: sampling plausible AU combinations, render workers, the resumable run.
 
-from __future__ import annotations
-
-import argparse
-
-
-def add_parser(sub: argparse._SubParsersAction, parents: list[argparse.ArgumentParser], default_scene: str) -> None:
-    from game.dataset.command import add_parser as add
-
-    add(sub, parents, default_scene)
+The command and its options are in ``game.commands.dataset``.
+"""

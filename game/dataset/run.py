@@ -17,8 +17,8 @@ from collections.abc import Callable, Iterator
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
-from engine.errors import UsageError
-from engine.yamlio import atomic_write_bytes
+from engine.core.errors import UsageError
+from engine.core.yamlio import atomic_write_bytes
 from game.dataset.sampling import DatasetConfig, sample
 from game.dataset.worker import Job, image_name, init_process, render_in_process
 

@@ -12,11 +12,11 @@ from typing import Any
 
 import numpy as np
 
-from engine.errors import SceneError, did_you_mean
-from engine.expressions import SIDES, Facs
-from engine.scene import SceneSpec
-from engine.schema import Ctx, Field, check_mapping
-from engine.yamlio import LineDict, LineList, load_yaml
+from engine.core.errors import SceneError, did_you_mean
+from engine.core.schema import Ctx, Field, check_mapping
+from engine.core.yamlio import LineDict, LineList, load_yaml
+from engine.face.facs import SIDES, Facs
+from engine.scene.spec import SceneSpec
 
 DEFAULT_CONFIG = Path(__file__).resolve().parents[2] / "data" / "dataset.yaml"
 

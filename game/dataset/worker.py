@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 from PIL import Image
 
-from engine.yamlio import atomic_write_bytes
+from engine.core.yamlio import atomic_write_bytes
 from game.dataset.sampling import Sample, load_config, sample
 
 
@@ -53,7 +53,7 @@ def encode(pixels: np.ndarray, suffix: str) -> bytes:
 
 class DatasetWorker:
     def __init__(self, job: Job) -> None:
-        from engine.scene import load_scene
+        from engine.scene.build import load_scene
         from game.headless import HeadlessRenderer
 
         self.job = job

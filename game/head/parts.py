@@ -8,7 +8,7 @@ import numpy as np
 
 from game.head.raycast import first_inside
 from game.head.shape import Anatomy, HeadField
-from game.head.skin import Skin
+from game.head.skin import Skin, vertex_normals
 
 Array = np.ndarray
 
@@ -23,16 +23,6 @@ class Part:
     uvs: Array
     face_uvs: Array
     normals: Array
-
-
-def _normals(positions: Array, faces: Array) -> Array:
-    fn = np.cross(
-        positions[faces[:, 1]] - positions[faces[:, 0]], positions[faces[:, 2]] - positions[faces[:, 0]]
-    )
-    vn = np.zeros_like(positions)
-    for k in range(3):
-        np.add.at(vn, faces[:, k], fn)
-    return vn / np.maximum(np.linalg.norm(vn, axis=1, keepdims=True), 1e-12)
 
 
 def _wind_outward(positions: Array, faces: Array, centre: Array, inward: bool = False) -> Array:
@@ -71,7 +61,7 @@ def eyeball(centre: Array, radius: float, name: str, n_lat: int = 24, n_lon: int
     polar = np.arccos(np.clip(dirs[:, 2], -1.0, 1.0)) / np.pi
     az = np.arctan2(dirs[:, 1], dirs[:, 0])
     uv = np.column_stack([0.5 + 0.5 * polar * np.cos(az), 0.5 + 0.5 * polar * np.sin(az)])
-    return Part(name, pos, f, uv, f.copy(), _normals(pos, f))
+    return Part(name, pos, f, uv, f.copy(), vertex_normals(pos, f))
 
 
 def mouth_interior(an: Anatomy, skin: Skin) -> Part:
@@ -196,7 +186,7 @@ def mouth_interior(an: Anatomy, skin: Skin) -> Part:
     allp = np.vstack(parts_pos)
     allf = np.vstack(parts_f)
     alluv = np.vstack(parts_uv)
-    return Part("mouth", allp, allf, alluv, allf.copy(), _normals(allp, allf))
+    return Part("mouth", allp, allf, alluv, allf.copy(), vertex_normals(allp, allf))
 
 
 def ear(fld: HeadField, side: float, n_ang: int = 112, n_ring: int = 22) -> Part:
@@ -279,5 +269,5 @@ def ear(fld: HeadField, side: float, n_ang: int = 112, n_ring: int = 22) -> Part
     if side < 0:
         pos = pos * np.array([-1.0, 1.0, 1.0])
         f = f[:, [0, 2, 1]]
-    return Part(f"ear_{'L' if side > 0 else 'R'}", pos, f, uv, f.copy(), _normals(pos, f))
+    return Part(f"ear_{'L' if side > 0 else 'R'}", pos, f, uv, f.copy(), vertex_normals(pos, f))
 

@@ -392,11 +392,11 @@ cases:
   - id: au_intensity_nan
     scene: *library
     args: [*render, --au, AU1=nan]
-    expect: ["--au: intensity 'nan' of 'AU1' must be a finite number"]
+    expect: ["--au AU1: expected a finite number, got 'nan'"]
   - id: au_intensity_text
     scene: *library
     args: [*render, --au, AU1=lots]
-    expect: ["--au: intensity 'lots' of 'AU1' is not a number"]
+    expect: ["--au AU1: expected a number, got 'lots'"]
   - id: out_wrong_suffix
     args: [render, "{scene}", --out, "{tmp}/x.bmp"]
     expect: ["--out: the file name must end in .png, .jpg, .jpeg"]

@@ -10,10 +10,10 @@ import random
 
 import esper
 
-from engine.components import Contraction, KeyEvents, Muscle, SceneState
-from engine.ecs import App, System
-from engine.systems import deformers
-from engine.world import contraction
+from engine.ecs.app import App, System
+from engine.ecs.components import Contraction, KeyEvents, Muscle, SceneState
+from engine.ecs.systems import deformers
+from engine.ecs.world import contraction
 
 CLOSE, HOLD, OPEN = 0.09, 0.04, 0.16  # seconds: lids fall fast and rise slower, as in real blinks
 

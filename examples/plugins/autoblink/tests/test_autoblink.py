@@ -5,9 +5,9 @@ from pathlib import Path
 import pytest
 from mimika_autoblink import CLOSE, HOLD, OPEN, AutoBlink, envelope
 
-from engine.runtime import make_app
-from engine.scene import load_scene
-from engine.world import contraction
+from engine.ecs.runtime import make_app
+from engine.ecs.world import contraction
+from engine.scene.build import load_scene
 
 ROOT = Path(__file__).resolve().parents[4]
 

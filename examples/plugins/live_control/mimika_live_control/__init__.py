@@ -17,10 +17,10 @@ import math
 import os
 import socket
 
-from engine.components import SceneState
-from engine.ecs import App, System
-from engine.errors import MimikaError
-from engine.world import contraction, reset
+from engine.core.errors import MimikaError
+from engine.ecs.app import App, System
+from engine.ecs.components import SceneState
+from engine.ecs.world import contraction, reset
 
 DEFAULT_PORT = 9870
 MAX_PER_FRAME = 256  # bound the work a flood can cause in one frame

@@ -7,9 +7,10 @@ from pathlib import Path
 import pytest
 from mimika_live_control import LiveControl
 
-from engine.runtime import make_app
-from engine.scene import load_scene
-from engine.world import contraction
+from engine.ecs.components import SceneState
+from engine.ecs.runtime import make_app
+from engine.ecs.world import contraction
+from engine.scene.build import load_scene
 
 ROOT = Path(__file__).resolve().parents[4]
 
@@ -40,7 +41,7 @@ def test_values_and_expressions_drive_the_face(live):
     send(json.dumps({"reset": True, "expression": {"joy": 1.0}}).encode())
     app.step(1 / 60)
     assert contraction("brow_R").value == 0.0
-    joy = app.get(__import__("engine.components").components.SceneState).scene.spec.facs.resolve({"joy": 1.0})
+    joy = app.get(SceneState).scene.spec.facs.resolve({"joy": 1.0})
     name, value = next(iter(joy.items()))
     assert contraction(name).value == pytest.approx(min(value, contraction(name).high))
     assert plugin.applied == 2 and plugin.malformed == 0

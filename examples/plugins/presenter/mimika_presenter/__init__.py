@@ -15,9 +15,9 @@ import re
 from dataclasses import dataclass
 from pathlib import Path
 
-from engine.components import SceneState
-from engine.ecs import App, System
-from engine.expressions import apply_face
+from engine.ecs.app import App, System
+from engine.ecs.components import SceneState
+from engine.ecs.world import apply_face
 
 TAG = re.compile(r"^\s*\[(?P<mood>[A-Za-z_][\w]*)(?:\s+(?P<intensity>[0-9.]+))?\]\s*(?P<text>.*)$")
 

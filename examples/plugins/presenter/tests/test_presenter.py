@@ -5,10 +5,10 @@ from pathlib import Path
 import pytest
 from mimika_presenter import TextPresenter, parse
 
-from engine.components import SceneState
-from engine.runtime import make_app
-from engine.scene import load_scene
-from engine.world import contraction
+from engine.ecs.components import SceneState
+from engine.ecs.runtime import make_app
+from engine.ecs.world import contraction
+from engine.scene.build import load_scene
 
 ROOT = Path(__file__).resolve().parents[4]
 TEXT = "[joy] Good evening and welcome to the news.\n\n[sadness 0.6] Sadly it will rain.\nThat is all.\n"

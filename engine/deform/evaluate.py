@@ -1,0 +1,180 @@
+"""The numpy twin of shaders/deform.glsl: the same formula, for headless export, tests and benchmarks.
+
+The linear part (ADD entries, and BLEND's numerator and weight sum) is a sparse matrix times the contraction
+vector; the matrices are built once per Influence and cached, so a frame costs one sparse product over the
+entries instead of masking, gathering and scattering them again (benchmarks/: 30-60x faster at 100k-1M
+positions).
+"""
+
+from __future__ import annotations
+
+import weakref
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sp
+
+try:  # y += A @ x in place: saves a full-size temporary and an add per product (private but long-stable)
+    from scipy.sparse._sparsetools import csr_matvec as _csr_matvec
+except ImportError:  # pragma: no cover - other scipy layouts
+    _csr_matvec = None
+
+from engine.deform.basis import ADD, BLEND, ROTATE, rotation_matrix
+from engine.deform.influence import Influence
+
+
+def rotation_uniforms(influence: Influence, contractions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Per rotation slot: the 3x3 matrix for the current contraction, and the pivot (what the GPU receives)."""
+    mats = np.zeros((len(influence.rotations), 3, 3))
+    pivots = np.zeros((len(influence.rotations), 3))
+    for slot, rot in enumerate(influence.rotations):
+        mats[slot] = rotation_matrix(rot.axis, float(contractions[rot.deformer]) * rot.angle)
+        pivots[slot] = rot.pivot
+    return mats, pivots
+
+
+def _scatter(index: np.ndarray, values: np.ndarray, size: int) -> np.ndarray:
+    out = np.zeros((size, values.shape[1]))
+    for axis in range(values.shape[1]):
+        out[:, axis] = np.bincount(index, weights=values[:, axis], minlength=size)
+    return out
+
+
+@dataclass
+class _Operators:
+    """Sparse (3P × M) matrices: row 3p + axis, column deformer. ``None`` where the influence has no such kind."""
+
+    key: tuple
+    add: sp.csr_matrix | None  # ADD displacement
+    add_n: sp.csr_matrix | None  # ADD normal change
+    blend: sp.csr_matrix | None  # BLEND displacement (multiplied by |c|c, divided by blend_w)
+    blend_n: sp.csr_matrix | None
+    blend_w: sp.csr_matrix | None  # (P × M) ones: Σ|c| per position
+    rotate: np.ndarray  # mask of ROTATE entries
+
+
+_CACHE: dict[int, _Operators] = {}
+
+
+def _key(influence: Influence) -> tuple:
+    # Array identities: an Influence whose arrays were replaced must not reuse stale matrices.
+    arrays = (influence.position, influence.deformer, influence.kind, influence.delta, influence.dnormal)
+    return (*(id(a) for a in arrays), len(influence.span), influence.deformers)
+
+
+def _matrix(pos: np.ndarray, deformer: np.ndarray, values: np.ndarray, size: int, cols: int) -> sp.csr_matrix:
+    rows = (3 * pos[:, None] + np.arange(3)).ravel()
+    data = values.astype(np.float64).ravel()
+    return sp.csr_matrix((data, (rows, np.repeat(deformer, 3))), shape=(3 * size, cols))
+
+
+def _operators(influence: Influence) -> _Operators:
+    key = _key(influence)
+    cached = _CACHE.get(id(influence))
+    if cached is not None and cached.key == key:
+        return cached
+    size, cols = len(influence.span), max(influence.deformers, 1)
+    pos = influence.position.astype(np.int64)
+    m = influence.deformer.astype(np.int64)
+    kind = influence.kind
+    ops = _Operators(key, None, None, None, None, None, kind == ROTATE)
+    lin, bl = kind == ADD, kind == BLEND
+    if lin.any():
+        ops.add = _matrix(pos[lin], m[lin], influence.delta[lin], size, cols)
+        ops.add_n = _matrix(pos[lin], m[lin], influence.dnormal[lin], size, cols)
+    if bl.any():
+        ops.blend = _matrix(pos[bl], m[bl], influence.delta[bl], size, cols)
+        ops.blend_n = _matrix(pos[bl], m[bl], influence.dnormal[bl], size, cols)
+        ops.blend_w = sp.csr_matrix((np.ones(int(bl.sum())), (pos[bl], m[bl])), shape=(size, cols))
+    if id(influence) not in _CACHE:
+        weakref.finalize(influence, _CACHE.pop, id(influence), None)
+    _CACHE[id(influence)] = ops
+    return ops
+
+
+def _contractions(influence: Influence, contractions: np.ndarray) -> np.ndarray:
+    c = np.asarray(contractions, dtype=np.float64)
+    cols = max(influence.deformers, 1)
+    if len(c) == cols:
+        return c
+    out = np.zeros(cols)
+    out[: min(cols, len(c))] = c[:cols]
+    return out
+
+
+def _accumulate(matrix: sp.csr_matrix, x: np.ndarray, out: np.ndarray) -> None:
+    """out += matrix @ x."""
+    if _csr_matvec is None or matrix.dtype != np.float64:
+        out += matrix @ x
+        return
+    rows, cols = matrix.shape
+    _csr_matvec(rows, cols, matrix.indptr, matrix.indices, matrix.data, x, out)
+
+
+def _unit(vectors: np.ndarray) -> np.ndarray:
+    """engine.core.numeric.normalize (zero where the length is ≤ 1e-30), with one pass fewer over the array."""
+    length = np.sqrt(np.einsum("ij,ij->i", vectors, vectors))
+    inv = np.zeros_like(length)
+    np.divide(1.0, length, out=inv, where=length > 1e-30)
+    return vectors * inv[:, None]
+
+
+def _linear(ops: _Operators, c: np.ndarray, start: np.ndarray,
+            start_n: np.ndarray | None) -> tuple[np.ndarray, np.ndarray | None]:
+    """``start`` (rest) + Σ c D over ADD entries + the BLEND average, flattened (3P,); the same from
+    ``start_n`` for dN when given. The starts are copied, never modified."""
+    add = start.ravel().copy()
+    add_n = start_n.ravel().copy() if start_n is not None else None
+    if ops.add is not None:
+        _accumulate(ops.add, c, add)
+        if add_n is not None:
+            _accumulate(ops.add_n, c, add_n)
+    if ops.blend is not None:
+        weight = np.abs(c) * c
+        den = np.repeat(ops.blend_w @ np.abs(c), 3)
+        safe = np.where(den > 0.0, den, 1.0)
+        add += np.where(den > 0.0, (ops.blend @ weight) / safe, 0.0)
+        if add_n is not None:
+            add_n += np.where(den > 0.0, (ops.blend_n @ weight) / safe, 0.0)
+    return add, add_n
+
+
+def _rotations(rest: np.ndarray, normals: np.ndarray | None, influence: Influence, ops: _Operators,
+               c: np.ndarray, add: np.ndarray, add_n: np.ndarray | None) -> None:
+    """Adds each ROTATE entry's w · (R(p0 − pivot) + pivot − p0) (and its normal change) in place."""
+    rt = ops.rotate
+    if not rt.any():
+        return
+    size = len(rest)
+    mats, pivots = rotation_uniforms(influence, c)
+    slot = influence.slot[rt]
+    p = influence.position[rt].astype(np.int64)
+    w = influence.weight[rt].astype(np.float64)[:, None]
+    rel = rest[p] - pivots[slot]
+    # (R − I)(p0 − pivot), not R(p0 − pivot) + pivot − p0: the same number, but exactly 0 when R = I, so a zero
+    # contraction is the rest pose to the last bit (the other form leaves rounding noise of ~1e-17)
+    turn = mats - np.eye(3)
+    add += _scatter(p, w * np.einsum("kij,kj->ki", turn[slot], rel), size).ravel()
+    if add_n is not None and normals is not None:
+        add_n += _scatter(p, w * np.einsum("kij,kj->ki", turn[slot], normals[p]), size).ravel()
+
+
+def evaluate_positions(rest: np.ndarray, influence: Influence, contractions: np.ndarray) -> np.ndarray:
+    """Deformed positions only (what a shape-key evaluator returns), for the given contraction per deformer."""
+    ops = _operators(influence)
+    c = _contractions(influence, contractions)
+    pos, _ = _linear(ops, c, np.asarray(rest, dtype=np.float64), None)
+    _rotations(rest, None, influence, ops, c, pos, None)
+    return pos.reshape(-1, 3)
+
+
+def evaluate(
+    rest: np.ndarray, normals: np.ndarray, influence: Influence, contractions: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Deformed positions and normals for all positions, from rest, for the given contraction per deformer."""
+    ops = _operators(influence)
+    c = _contractions(influence, contractions)
+    pos, nrm = _linear(ops, c, np.asarray(rest, dtype=np.float64), np.asarray(normals, dtype=np.float64))
+    assert nrm is not None
+    _rotations(rest, normals, influence, ops, c, pos, nrm)
+    return pos.reshape(-1, 3), _unit(nrm.reshape(-1, 3))

@@ -1,0 +1,98 @@
+"""What the thesis' flat zone shapes share (1.4.1, 3.2.2): corners, selection in the front plane, depth, feather.
+
+A zone kind (``engine.deform.kinds.rectangle``, ``triangle``, or a plugin's shape) gives its 2D ``inside`` test
+and its displacement; the corners, the broad phase, the depth test and the errors are here. Coordinates are in
+the scene frame: column 0 right, 1 up, 2 front (depth).
+
+``feather`` extends the thesis: the thesis moves every selected vertex and stops dead at the zone's edge, which
+tears the skin there. A feather of f fades the displacement to zero over the outer fraction f of the zone
+(smoothstep) on every edge that would otherwise tear. ``feather: 0`` is the thesis exactly.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from engine.core.numeric import smoothstep
+from engine.core.schema import Field
+from engine.deform.registry import BuildContext, Inside
+
+ZONE_FIELDS = {
+    "corners": Field("points", "corners of the flat zone (4 for a rectangle, 3 for a triangle)",
+                     extra={"counts": (3, 4)}),
+    "object": Field("str", "name of a flat object in the OBJ whose vertices are the corners"),
+    "depth_pad": Field("float", "widen the depth test by this much on both sides (mesh units)", default=0.0,
+                       extra={"min": 0.0}),
+    "objects": Field("str_list", "objects whose vertices the zone may select (default: mesh.select)"),
+    "feather": Field("float", "fraction of the zone over which motion fades to zero at edges that would "
+                     "tear (0: the thesis' hard edge)", default=0.3, extra={"min": 0.0, "max": 1.0}),
+}
+
+
+def fade(distance_fraction: np.ndarray, feather: float) -> np.ndarray:
+    """1 inside, falling to 0 at the edge over the outer ``feather`` fraction."""
+    if feather <= 0.0:
+        return np.ones_like(distance_fraction)
+    return smoothstep(distance_fraction / feather)
+
+
+def depth_mask(coords: np.ndarray, corners: np.ndarray, pad: float) -> np.ndarray:
+    """Keep vertices whose depth lies within the corners' depth range (drops the back of the head)."""
+    lo, hi = corners[:, 2].min() - pad, corners[:, 2].max() + pad
+    return (coords[:, 2] >= lo) & (coords[:, 2] <= hi)
+
+
+def zone_corners(params: dict[str, Any], ctx: BuildContext, count: int, shape: str) -> np.ndarray:
+    """The zone's ``count`` corners in the scene frame, from ``corners`` or a flat OBJ ``object``."""
+    line = params["__line__"]
+    if (params["corners"] is None) == (params["object"] is None):
+        raise ctx.fail("a zone needs exactly one of 'corners' or 'object'", line)
+    if params["corners"] is not None:
+        pts = np.stack([ctx.point(p) for p in params["corners"]])
+        where = params["__lines__"].get("corners", line)
+    else:
+        name = params["object"]
+        where = params["__lines__"].get("object", line)
+        if name not in ctx.zone_objects:
+            raise ctx.fail(f"the OBJ has no object '{name}' to use as zone corners", where)
+        pts = ctx.zone_objects[name]
+    if len(pts) != count:
+        raise ctx.fail(f"a {shape} zone needs {count} corners, got {len(pts)}", where)
+    frame_pts = ctx.to_frame(pts)
+    flat = triangle_area(frame_pts) if count == 3 else box_area(frame_pts)
+    if flat <= (1e-6 * ctx.mesh.size) ** 2:
+        raise ctx.fail("the zone's corners are collinear or coincide in the front plane (zero area)", where)
+    return frame_pts
+
+
+def triangle_area(corners: np.ndarray) -> float:
+    (ax, ay), (bx, by), (cx, cy) = corners[:3, :2]
+    return 0.5 * abs((bx - ax) * (cy - ay) - (cx - ax) * (by - ay))
+
+
+def box_area(corners: np.ndarray) -> float:
+    extent = np.ptp(corners[:, :2], axis=0)
+    return float(extent[0] * extent[1])
+
+
+def select_inside(params: dict[str, Any], ctx: BuildContext, corners: np.ndarray, inside: Inside) -> np.ndarray:
+    """Position indices of the candidates ``inside`` the zone and within its depth range."""
+    index, coords = ctx.candidate_coords(params["objects"])
+    # Broad phase: only candidates inside the corners' box in the front plane can pass the zone test.
+    lo, hi = corners[:, :2].min(axis=0), corners[:, :2].max(axis=0)
+    near = np.nonzero((coords[:, 0] >= lo[0]) & (coords[:, 0] <= hi[0]) & (coords[:, 1] >= lo[1])
+                      & (coords[:, 1] <= hi[1]))[0]
+    mask = inside(coords[near], corners) & depth_mask(coords[near], corners, params["depth_pad"])
+    if not mask.any():
+        raise ctx.fail("the zone selects no vertex of the mesh (check its corners, depth and 'objects')",
+                       params["__line__"])
+    return index[near[mask]]
+
+
+def box_outline(corners: np.ndarray) -> np.ndarray:
+    """The corners' extent in the front plane at their mean depth (frame coordinates), counter-clockwise."""
+    (x0, y0), (x1, y1) = corners[:, :2].min(axis=0), corners[:, :2].max(axis=0)
+    z = corners[:, 2].mean()
+    return np.array([[x0, y0, z], [x1, y0, z], [x1, y1, z], [x0, y1, z]])

@@ -1,0 +1,1 @@
+"""The rotation deformer kinds (jaw, eyelid, gaze), one module each; every module here registers itself."""

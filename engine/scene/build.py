@@ -1,0 +1,82 @@
+"""Building a validated scene: load the OBJ, build the render mesh and every deformer's basis."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from engine.core.errors import SceneError, did_you_mean
+from engine.deform.basis import Basis
+from engine.deform.registry import ZONES, BuildContext
+from engine.geometry.mesh import MeshData, build_mesh
+from engine.geometry.objfile import ObjData, read_obj
+from engine.scene.spec import DeformerSpec, SceneSpec, is_file, load_scene_spec
+
+
+@dataclass
+class Scene:
+    spec: SceneSpec
+    obj: ObjData
+    mesh: MeshData
+    bases: list[Basis]
+    warnings: list[str]
+    context: BuildContext  # what the bases were built with; selection rebuilds with the same one
+
+
+def _check_parts(spec: SceneSpec, obj: ObjData, names: list[str], key: str) -> None:
+    for name in names:
+        if name not in obj.parts:
+            raise SceneError(
+                f"'{key}' names object '{name}', but {obj.path.name} has: {', '.join(obj.parts)}"
+                f"{did_you_mean(name, obj.parts)}",
+                spec.path, spec.lines.get(f"mesh.{key}", spec.lines["mesh"]),
+            )
+
+
+def zone_object_names(spec: SceneSpec) -> set[str]:
+    return {d.params["object"] for d in spec.deformers if d.kind.section is ZONES and d.params.get("object")}
+
+
+def build_scene(spec: SceneSpec, obj: ObjData | None = None) -> Scene:
+    """Load the OBJ, build the render mesh and every deformer's basis."""
+    if obj is None:
+        if not is_file(spec.obj_path):
+            problem = "is a folder, not a file" if is_file(spec.obj_path, folder=True) else "not found"
+            raise SceneError(f"OBJ file '{spec.obj_path}' {problem}", spec.path, spec.lines.get("mesh.obj"))
+        obj = read_obj(spec.obj_path)
+    zone_parts = zone_object_names(spec)
+    draw = spec.draw if spec.draw is not None else [p for p in obj.parts if p not in zone_parts]
+    _check_parts(spec, obj, draw, "draw")
+    if not any(obj.parts[name].materials for name in draw):  # build_mesh needs at least one triangle
+        raise SceneError(f"nothing to draw: the objects drawn ({', '.join(draw) or 'none'}) have no faces",
+                         spec.path, spec.lines.get("mesh.draw", spec.lines["mesh"]))
+    select = spec.select if spec.select is not None else draw
+    _check_parts(spec, obj, select, "select")
+    mesh = build_mesh(obj, draw, spec.up, spec.front)
+    if not mesh.size > 0.0:  # the camera distance and every tolerance are multiples of the size
+        raise SceneError("the drawn mesh has no extent: all its vertices are at the same point", obj.path)
+    if spec.camera.target is not None:  # checked here so 'mimika check' reports it, not only the editor
+        spec.camera.target.resolve(spec.landmarks, str(spec.path))
+    zone_objects = {name: obj.positions[list(dict.fromkeys(part.corners_v))]
+                    for name, part in obj.parts.items() if name in zone_parts}
+    ctx = BuildContext(mesh, spec.landmarks, str(spec.path), select, zone_objects)
+    bases = [build_deformer(d, ctx) for d in spec.deformers]
+    return Scene(spec, obj, mesh, bases, list(obj.warnings), ctx)
+
+
+def build_deformer(spec: DeformerSpec, ctx: BuildContext) -> Basis:
+    parts = ctx.mesh.part_positions
+    for name in spec.params.get("objects") or []:  # before the kernel, which would fail on a KeyError
+        if name not in parts:
+            raise ctx.fail(f"'objects' names '{name}', but the OBJ has: {', '.join(parts)}{did_you_mean(name, parts)}",
+                           spec.params.get("__lines__", {}).get("objects", spec.line))
+    basis = spec.kind.build(spec.params, ctx)
+    if basis.delta is not None and not np.all(np.isfinite(basis.delta)):
+        raise ctx.fail(f"'{spec.name}' produced non-finite displacements; check its geometry", spec.line)
+    return basis
+
+
+def load_scene(path: Path | str, reserved_keys: dict[str, str] | None = None) -> Scene:
+    return build_scene(load_scene_spec(path, reserved_keys))

@@ -1,0 +1,252 @@
+"""Scene files: YAML (safe, line-marked) → a validated ``SceneSpec``; ``engine.scene.build`` loads the mesh and
+builds the deformers. Every check reports ``file:line: message``. Unknown keys are errors. See docs/scene-format.md.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from engine.core import keys as keynames
+from engine.core.errors import SceneError, did_you_mean
+from engine.core.schema import Ctx, Field, check_mapping
+from engine.core.yamlio import LineDict, LineList, load_yaml
+from engine.deform.registry import LOAD_ERRORS, SECTIONS, DeformerType, Section, load_kinds, types_of
+from engine.face.facs import Facs
+from engine.face.library import load_facs
+from engine.geometry.mesh import AXES
+
+# Built-in kinds: every module of these packages registers one (installed packages add theirs by entry point).
+KIND_PACKAGES = ("engine.deform.kinds", "engine.face.kinds")
+
+AXIS_NAMES = tuple(AXES)
+
+TOP_FIELDS = {
+    "mesh": Field("mapping", "the OBJ file and how to read it", required=True),
+    "landmarks": Field("str", "YAML file of named points (relative to the scene), used by corners and muscles"),
+    "camera": Field("mapping", "initial view"),
+    **{s.name: Field("list", s.doc, default=None) for s in SECTIONS},
+    "systems": Field("str_list", "plugin systems 'module:Class' to load (run only when trusted)", default=None),
+    "action_units": Field("sources", "FACS action units: a YAML file, an inline mapping, or a list of those"),
+    "expressions": Field("sources", "expressions composed of action units: a file, a mapping, or a list"),
+}
+
+MESH_FIELDS = {
+    "obj": Field("str", "path of the OBJ file, relative to the scene file", required=True),
+    "up": Field("str", "axis pointing up in the OBJ", default="+y", extra={"choices": AXIS_NAMES}),
+    "front": Field("str", "axis the face looks along", default="+z", extra={"choices": AXIS_NAMES}),
+    "units": Field("str", "length unit of the OBJ, for display only (e.g. cm, dm, m)", default="units"),
+    "draw": Field("str_list", "objects to draw (default: every object no zone uses as corners)"),
+    "select": Field("str_list", "objects zones select vertices from (default: the drawn objects)"),
+    "double_sided": Field("bool", "draw back faces too (for open or inconsistently wound meshes); off culls "
+                          "them, which halves the shading work", default=False),
+}
+
+CAMERA_FIELDS = {
+    "yaw": Field("float", "degrees, turns the head to its left when positive", default=0.0),
+    "pitch": Field("float", "degrees, looks from above when positive", default=0.0, extra={"min": -89, "max": 89}),
+    "distance": Field("float", "from the target, in head sizes", default=1.6, extra={"positive": True}),
+    "fov": Field("float", "vertical field of view in degrees", default=30.0, extra={"min": 5, "max": 120}),
+    "target": Field("point", "point looked at (default: centre of the drawn mesh)"),
+}
+
+COMMON_FIELDS = {
+    "name": Field("str", "unique name, used by --set, the HUD and action units", required=True),
+    "range": Field("range", "lowest and highest contraction"),
+    "keys": Field("mapping", "{increase: KEY, decrease: KEY}"),
+    "rate": Field("float", "contraction change per second while a key is held", default=1.0,
+                  extra={"positive": True}),
+    "value": Field("float", "initial contraction", default=0.0),
+}
+
+KEY_FIELDS = {
+    "increase": Field("str", "key that raises the contraction"),
+    "decrease": Field("str", "key that lowers the contraction"),
+}
+
+
+@dataclass
+class DeformerSpec:
+    name: str
+    kind: DeformerType
+    params: dict[str, Any]
+    range: tuple[float, float]
+    increase: str | None
+    decrease: str | None
+    rate: float
+    value: float
+    line: int
+
+    @property
+    def type(self) -> str:
+        """The kind's name, as written after ``shape:`` or ``type:``."""
+        return self.kind.name
+
+
+@dataclass
+class CameraSpec:
+    yaw: float = 0.0
+    pitch: float = 0.0
+    distance: float = 1.6
+    fov: float = 30.0
+    target: Any = None
+
+
+@dataclass
+class SceneSpec:
+    path: Path
+    obj_path: Path
+    up: str
+    front: str
+    units: str
+    draw: list[str] | None
+    select: list[str] | None
+    double_sided: bool
+    lines: dict[str, int]
+    landmarks: dict[str, Any]
+    camera: CameraSpec
+    deformers: list[DeformerSpec]
+    systems: list[str]
+    raw: LineDict = field(repr=False, default_factory=LineDict)
+    facs: Facs = field(default_factory=Facs)  # action units and expressions, checked against the deformers
+
+    def deformer(self, name: str) -> DeformerSpec | None:
+        return next((d for d in self.deformers if d.name == name), None)
+
+
+def is_file(path: Path, folder: bool = False) -> bool:
+    """``Path.is_file`` (or ``is_dir``) that reports unusable names (too long, a NUL byte) as absent instead
+    of raising."""
+    try:
+        return path.is_dir() if folder else path.is_file()
+    except (OSError, ValueError):
+        return False
+
+
+def resolve_path(base: Path, name: str, file: str, line: int | None, what: str) -> Path:
+    """``base / name`` made absolute; a name the OS cannot use becomes a SceneError at the key's line."""
+    try:
+        return (base / name).resolve()
+    except (OSError, ValueError) as exc:
+        raise SceneError(f"{what} path '{name[:80]}' cannot be used: {exc}", file, line) from None
+
+
+def _load_landmarks(path: Path, scene_file: str, line: int) -> dict[str, Any]:
+    if not is_file(path):
+        raise SceneError(f"landmarks file '{path}' not found", scene_file, line)
+    data = load_yaml(path)
+    if not isinstance(data, LineDict):
+        raise SceneError("a landmarks file must map names to [x, y, z] points or numbers", path, 1)
+    out: dict[str, Any] = {}
+    for name, value in data.items():
+        numbers = value if isinstance(value, list) and len(value) == 3 else [value]
+        if not all(isinstance(v, int | float) and not isinstance(v, bool) for v in numbers):
+            raise SceneError(f"landmark '{name}' must be [x, y, z] or a number", path, data.line_of(name))
+        if not all(math.isfinite(v) for v in numbers):  # a NaN corner would silently select nothing
+            raise SceneError(f"landmark '{name}' must be finite, got {value}", path, data.line_of(name))
+        out[name] = tuple(float(v) for v in numbers) if isinstance(value, list) else float(value)
+    return out
+
+
+def _deformer(ctx: Ctx, node: Any, section: Section, line: int, reserved: dict[str, str]) -> DeformerSpec:
+    type_key = section.key
+    kinds = types_of(section)
+    if not isinstance(node, LineDict):
+        raise ctx.fail(f"each entry of '{section.name}' must be a mapping", line)
+    if type_key not in node:
+        raise ctx.fail(f"this entry of '{section.name}' needs '{type_key}': one of {', '.join(kinds)}", node.line)
+    name = node[type_key]
+    if not isinstance(name, str) or name not in kinds:
+        broken = "".join(f"; {e}" for e in LOAD_ERRORS)  # the kind may come from a package that failed to load
+        raise ctx.fail(
+            f"unknown {type_key} '{name}'{did_you_mean(str(name), kinds)}; expected one of {', '.join(kinds)}"
+            f"{broken}",
+            node.line_of(type_key),
+        )
+    kind = kinds[name]
+    fields = {**COMMON_FIELDS, type_key: Field("str", "deformer type", required=True), **kind.fields}
+    values = check_mapping(ctx, node, fields, f"{section.noun} '{node.get('name', '?')}'")
+    low, high = values["range"] or kind.default_range
+    increase = decrease = None
+    if values["keys"] is not None:
+        key_values = check_mapping(ctx, values["keys"], KEY_FIELDS, "keys")
+        found: list[str | None] = []
+        for which in ("increase", "decrease"):
+            name = key_values[which]
+            if name is None:
+                found.append(None)
+                continue
+            key_line = values["keys"].line_of(which)
+            canon = keynames.canonical(name)
+            if canon is None:
+                raise ctx.fail(f"'{name}' is not a key name{did_you_mean(name.upper(), keynames.KEY_NAMES)}; "
+                               "use a letter, digit, F1-F12 or a name such as UP, SPACE", key_line)
+            if canon in reserved:
+                raise ctx.fail(f"key {canon} is already bound to {reserved[canon]}", key_line)
+            reserved[canon] = f"'{values['name']}' ({which})"
+            found.append(canon)
+        increase, decrease = found
+    if not low <= values["value"] <= high:
+        raise ctx.fail(f"'value' {values['value']} is outside the range [{low}, {high}]", node.line_of("value"))
+    params = {k: v for k, v in values.items() if k in kind.fields or k.startswith("__")}
+    return DeformerSpec(values["name"], kind, params, (low, high), increase, decrease,
+                        values["rate"], values["value"], node.line)
+
+
+def load_scene_spec(path: Path | str, reserved_keys: dict[str, str] | None = None) -> SceneSpec:
+    """Parse and validate a scene file (no mesh loading yet). ``reserved_keys``: key -> what uses it."""
+    load_kinds(KIND_PACKAGES)
+    path = Path(path)
+    file = str(path)
+    doc = load_yaml(path)
+    ctx = Ctx(file)
+    if doc is None:
+        raise SceneError("the scene file is empty; it needs at least a 'mesh' section", file, 1)
+    top = check_mapping(ctx, doc, TOP_FIELDS, "the scene")
+    mesh = check_mapping(ctx, top["mesh"], MESH_FIELDS, "'mesh'")
+    up, front = mesh["up"], mesh["front"]
+    if AXES[up][0] * AXES[front][0] + AXES[up][1] * AXES[front][1] + AXES[up][2] * AXES[front][2] != 0:
+        raise ctx.fail(f"'up' ({up}) and 'front' ({front}) must be different, perpendicular axes",
+                       doc["mesh"].line_of("front"))
+    obj_path = resolve_path(path.parent, mesh["obj"], file, doc["mesh"].line_of("obj"), "'obj'")
+    landmarks: dict[str, Any] = {}
+    if top["landmarks"] is not None:
+        line = doc.line_of("landmarks")
+        landmarks = _load_landmarks(resolve_path(path.parent, top["landmarks"], file, line, "'landmarks'"), file,
+                                    line)
+    cam = CameraSpec()
+    if top["camera"] is not None:
+        cv = check_mapping(ctx, top["camera"], CAMERA_FIELDS, "'camera'")
+        cam = CameraSpec(cv["yaw"], cv["pitch"], cv["distance"], cv["fov"], cv["target"])
+
+    reserved = dict(reserved_keys or {})
+    deformers: list[DeformerSpec] = []
+    names: dict[str, int] = {}
+    for section in SECTIONS:
+        items = top[section.name]
+        if items is None:
+            continue
+        assert isinstance(items, LineList)
+        for i, item in enumerate(items):
+            spec = _deformer(ctx, item, section, items.line_of(i), reserved)
+            if spec.name in names:
+                raise ctx.fail(f"duplicate name '{spec.name}' (first used on line {names[spec.name]})", spec.line)
+            names[spec.name] = spec.line
+            deformers.append(spec)
+    systems = top["systems"] or []
+    for i, entry in enumerate(systems):
+        if ":" not in entry:
+            line = doc["systems"].line_of(i)
+            raise ctx.fail(f"system '{entry}' must be written as 'module:Class'", line)
+    facs = load_facs(top["action_units"], top["expressions"], path.parent, file, doc.key_lines, list(names))
+    return SceneSpec(
+        path=path, obj_path=obj_path, up=up, front=front, units=mesh["units"], draw=mesh["draw"],
+        select=mesh["select"], double_sided=mesh["double_sided"],
+        lines={"mesh": doc.line_of("mesh"), **{f"mesh.{k}": v for k, v in doc["mesh"].key_lines.items()}},
+        landmarks=landmarks, camera=cam, deformers=deformers, systems=list(systems), raw=doc,
+        facs=facs,
+    )
+
+

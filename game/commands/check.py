@@ -1,0 +1,32 @@
+"""``mimika check``: validate a scene and list its zones, muscles, action units and expressions."""
+
+from __future__ import annotations
+
+import argparse
+
+from game.options import load_scene_reporting
+
+
+def add_parser(sub: argparse._SubParsersAction, common: argparse.ArgumentParser,
+               plugins: argparse.ArgumentParser) -> None:
+    check = sub.add_parser("check", parents=[common], help="validate a scene and list its zones and muscles")
+    check.add_argument("scene", help="scene YAML")
+    check.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from game.keymap import reserved
+
+    scene = load_scene_reporting(args.scene, reserved())
+    spec = scene.spec
+    print(f"{spec.path}: valid — {len(scene.mesh.rest)} positions, {len(scene.mesh.vertex_pos)} render vertices, "
+          f"{len(scene.mesh.triangles)} triangles, {len(spec.deformers)} zones/muscles")
+    for d, basis in zip(spec.deformers, scene.bases, strict=True):
+        keys = "/".join(k for k in (d.increase, d.decrease) if k) or "-"
+        print(f"  {d.kind.section.noun:<6} {d.name:<20} {d.type:<10} {basis.count:>6} vertices  keys {keys}")
+    facs = spec.facs
+    if facs.action_units or facs.expressions:
+        print(f"  {len(facs.action_units)} action units, {len(facs.expressions)} expressions:")
+        for line in facs.describe():
+            print(f"    {line}")
+    return 0

@@ -1,0 +1,31 @@
+"""``mimika edit``: the editor window on a scene (the default command)."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from game import DEFAULT_SCENE
+from game.options import load_scene_reporting, parse_size
+
+
+def add_parser(sub: argparse._SubParsersAction, common: argparse.ArgumentParser,
+               plugins: argparse.ArgumentParser) -> None:
+    edit = sub.add_parser("edit", parents=[common, plugins], help="open the editor window (the default command)")
+    edit.add_argument("scene", nargs="?", default=str(DEFAULT_SCENE), help="scene YAML (default: bundled head)")
+    edit.add_argument("--size", default="1280x720", help="window size WxH (default 1280x720)")
+    edit.add_argument("--screenshots", default="screenshots", help="folder for P screenshots")
+    edit.add_argument("--faces", default="expressions.yaml", help="YAML file F5 saves faces into")
+    edit.add_argument("--frames", type=int, default=0, help=argparse.SUPPRESS)  # tests: quit after N frames
+    edit.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from game.keymap import reserved
+
+    width, height = parse_size(args.size)
+    scene = load_scene_reporting(args.scene, reserved())
+    from game.editor import run_editor
+
+    return run_editor(scene, width, height, Path(args.screenshots), frames=args.frames, trust=args.trust,
+                      plugins=not args.no_plugins, faces_file=Path(args.faces))

@@ -1,0 +1,102 @@
+"""What the subcommands share: option parsers with ``--option: message`` errors, and the common flags.
+
+One assignment syntax for every option that names something with a number: ``NAME=VALUE`` (``--set``), where
+options with a natural default (``--expression``, ``--au``: intensity 1) also take a bare ``NAME``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import sys
+from pathlib import Path
+
+from engine.core.errors import UsageError
+from engine.scene.build import Scene, load_scene
+
+MAX_SIZE = 8192
+IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg")
+
+
+def parse_size(text: str, option: str = "--size") -> tuple[int, int]:
+    parts = text.lower().split("x")
+    try:
+        width, height = (int(p) for p in parts)
+    except ValueError:
+        raise UsageError(f"expected WIDTHxHEIGHT such as 800x600, got '{text}'", option) from None
+    if not (16 <= width <= MAX_SIZE and 16 <= height <= MAX_SIZE):
+        raise UsageError(f"width and height must be between 16 and {MAX_SIZE} pixels, got '{text}'", option)
+    return width, height
+
+
+def parse_number(text: str, option: str, low: float = -math.inf, high: float = math.inf) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise UsageError(f"expected a number, got '{text}'", option) from None
+    if not math.isfinite(value):  # NaN would pass every range clamp unnoticed
+        raise UsageError(f"expected a finite number, got '{text}'", option)
+    if not low <= value <= high:
+        raise UsageError(f"must be between {low:g} and {high:g}, got {value:g}", option)
+    return value
+
+
+def parse_assignment(text: str, option: str, default: float | None = None) -> tuple[str, float]:
+    """``NAME=VALUE``; a bare ``NAME`` means ``default`` where the option has one."""
+    name, sep, value = text.partition("=")
+    name = name.strip()
+    if not name or (not sep and default is None):
+        form = "NAME=VALUE" if default is None else f"NAME or NAME=VALUE (VALUE {default:g} when omitted)"
+        raise UsageError(f"expected {form}, got '{text}'", option)
+    if not sep:
+        return name, float(default)  # type: ignore[arg-type]
+    return name, parse_number(value, f"{option} {name}")
+
+
+def check_output(path: Path, option: str = "--out", suffixes: tuple[str, ...] = IMAGE_SUFFIXES) -> None:
+    if path.suffix.lower() not in suffixes:
+        raise UsageError(f"the file name must end in {', '.join(suffixes)}, got '{path}'", option)
+    folder = path.parent if str(path.parent) else Path(".")
+    if not folder.is_dir():
+        raise UsageError(f"folder '{folder}' does not exist", option)
+    if not os.access(folder, os.W_OK):
+        raise UsageError(f"folder '{folder}' is not writable", option)
+
+
+def check_pattern(pattern: str, option: str = "--out") -> Path:
+    """``frames/frame_%04d.png``: a printf-style frame number and an image suffix; the folder is created."""
+    try:
+        first = pattern % 0
+    except (TypeError, ValueError):
+        raise UsageError(f"with --animate, --out needs one frame-number field such as %04d, got '{pattern}'",
+                         option) from None
+    if first == pattern % 1:
+        raise UsageError(f"with --animate, --out needs a frame-number field such as %04d, got '{pattern}'", option)
+    path = Path(first)
+    if path.suffix.lower() not in IMAGE_SUFFIXES:
+        raise UsageError(f"the file name must end in .png or .jpg, got '{pattern}'", option)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise UsageError(f"cannot create folder '{path.parent}': {exc.strerror}", option) from None
+    return path
+
+
+def load_scene_reporting(path: str, reserved_keys: dict[str, str] | None = None) -> Scene:
+    """Load a scene and print its warnings (unreadable textures, OBJ oddities) on stderr."""
+    scene = load_scene(path, reserved_keys)
+    for warning in scene.warnings:
+        print(f"mimika: warning: {warning}", file=sys.stderr)
+    return scene
+
+
+def common_parents() -> tuple[argparse.ArgumentParser, argparse.ArgumentParser]:
+    """The flags every command takes (``--debug``) and those of commands that run plugins."""
+    common = argparse.ArgumentParser(add_help=False)
+    common.add_argument("--debug", action="store_true", help="show tracebacks for errors")
+    plugins = argparse.ArgumentParser(add_help=False)
+    plugins.add_argument("--trust", action="store_true",
+                         help="run the plugin systems the scene names (scene files cannot run code otherwise)")
+    plugins.add_argument("--no-plugins", action="store_true", help="do not load installed plugin systems")
+    return common, plugins
