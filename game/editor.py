@@ -12,8 +12,7 @@ from engine.ecs.components import KeyEvents, KeyState, RenderSettings, SceneStat
 from engine.ecs.plugins import add_plugins
 from engine.ecs.reload import ReloadStatus, SceneWatcher
 from engine.ecs.runtime import make_app
-from engine.ecs.systems import deformers
-from engine.ecs.world import apply_face, camera, contraction, reset
+from engine.ecs.world import apply_face, camera, contraction, deformers, reset
 from engine.face.facs import EXPRESSION_PREFIX
 from engine.face.save import save_expression
 from engine.scene.build import Scene

@@ -62,11 +62,6 @@ def ssub(a: Array, b: Array, k: float) -> Array:
     return -smin(-a, b, k)
 
 
-def smoothstep(e0: float, e1: float, x: Array) -> Array:
-    t = np.clip((x - e0) / (e1 - e0), 0.0, 1.0)
-    return t * t * (3.0 - 2.0 * t)
-
-
 def squircle_ellipsoid(
     p: Array, centre: tuple[float, float, float], radii: tuple[float, float, float], power: float
 ) -> Array:

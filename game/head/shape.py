@@ -10,6 +10,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from engine.core.numeric import ramp
 from game.head import sdf
 from game.head.params import HeadParams
 
@@ -192,7 +193,7 @@ class HeadField:
         rim_r = np.sqrt(np.einsum("ij,ij->i", rim_q, rim_q))
         rim_d = (rim_r - 1.0) * 1.5 * es
         # the rim fades out toward the lobe (a hard stop would notch the outline there)
-        lobe = 1.0 - sdf.smoothstep(-2.0 * es, -1.0 * es, el[:, 1])
+        lobe = 1.0 - ramp(el[:, 1], -2.0 * es, -1.0 * es)
         helix = np.sqrt(rim_d**2 + (el[:, 0] - 0.42) ** 2) - 0.27 * es + 0.6 * lobe
         d = sdf.smin(pinna, helix, 0.25)
         d = sdf.ssub(d, sdf.ellipsoid(el, (0.72, -0.35 * es, 0.3 * es), (0.42, 0.95 * es, 0.65 * es)), 0.35)
@@ -218,7 +219,7 @@ class HeadField:
 
         # Cranium: an ellipsoid whose front is widened/narrowed (forehead width) and sheared back above the
         # brows (forehead slope), so the forehead can be upright or sloping without moving the face.
-        front = sdf.smoothstep(-3.0, 7.0, z)
+        front = ramp(z, -3.0, 7.0)
         cz = SKULL_FRONT - p.head_length / 2.0
         # (the vault also leans back above the brows: the crown sits behind the ears, as ICT's does)
         c = np.column_stack(
@@ -239,7 +240,7 @@ class HeadField:
         nr = p.neck_width / 2.0
         # widening toward the neck cut, most at the back and sides (trapezius): a straight column reads as
         # a mannequin's neck
-        base = sdf.smoothstep(a.neck_front_y - 1.0, a.neck_bottom_y, y)
+        base = ramp(y, a.neck_front_y - 1.0, a.neck_bottom_y)
         along = z - nz - 0.16 * (y + 12.0)
         back = along < 0.0
         q = np.column_stack(

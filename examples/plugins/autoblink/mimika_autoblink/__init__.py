@@ -12,8 +12,7 @@ import esper
 
 from engine.ecs.app import App, System
 from engine.ecs.components import Contraction, KeyEvents, Muscle, SceneState
-from engine.ecs.systems import deformers
-from engine.ecs.world import contraction
+from engine.ecs.world import contraction, deformers
 
 CLOSE, HOLD, OPEN = 0.09, 0.04, 0.16  # seconds: lids fall fast and rise slower, as in real blinks
 
