@@ -150,7 +150,7 @@ EXTRA = """
 
 ## Where the placement is anatomy and where it is only a direction field
 
-Placements were found by bounded Nelder-Mead searches against these shapes (benchmarks/muscle_rig.py records
+Placements were found by bounded Nelder-Mead searches against these shapes (game/rig/standard.py records
 them). Where the search was bounded to anatomical regions the muscle sits where the real one does:
 
 - `levator_labii`: origin on the infraorbital margin below the eye, insertion in the upper lip lateral to the

@@ -68,8 +68,8 @@ zones:
     rate: 0.6
 
 # --- muscles, action units and expressions (issue 4) ---
-# The standard rig (python -m benchmarks.muscle_rig --scale 1 --lids skin --eyes 'eye_R;eye_L'
-# --jaw-rigid mouth --alias eye_R_inner=eye_R_inner_corner,eye_L_inner=eye_L_inner_corner,jaw_hinge=jaw_pivot_R),
+# The standard rig (python -m game.rig.standard --scale 1 --lids skin --eyes 'eye_R;eye_L'
+# --jaw-rigid mouth --alias jaw_hinge=jaw_pivot_R),
 # tuned on ICT-FaceKit and placed by this head's landmarks, then hand-tuned for this head as
 # tests/scenes/makehuman.yaml was: corrugator attached on the bone below the glabella with procerus stronger;
 # levator_nasi ends (falloff_end) short of the nostril rim and levator_labii weaker, so the nostrils do not open
@@ -158,7 +158,7 @@ muscles:
     profile: smooth
   - name: levator_nasi_R
     type: linear
-    attachment: {at: eye_R_inner_corner, offset: [0.3, 0.5, -0.2]}
+    attachment: {at: eye_R_inner, offset: [0.3, 0.5, -0.2]}
     insertion: {at: nostril_R, offset: [0, 0.2, 0]}
     angle: 35
     strength: 0.15
@@ -168,7 +168,7 @@ muscles:
     edge: smooth
   - name: levator_nasi_L
     type: linear
-    attachment: {at: eye_L_inner_corner, offset: [-0.3, 0.5, -0.2]}
+    attachment: {at: eye_L_inner, offset: [-0.3, 0.5, -0.2]}
     insertion: {at: nostril_L, offset: [0, 0.2, 0]}
     angle: 35
     strength: 0.15

@@ -14,8 +14,8 @@
 #   eye_{S}_center           eyeball centre (inner point; lid rotations pivot here)
 #   lid_{S}_upper            middle of the upper lid margin
 #   lid_{S}_lower            middle of the lower lid margin
-#   eye_{S}_inner_corner     inner eye corner (medial canthus)
-#   eye_{S}_outer_corner     outer eye corner (lateral canthus)
+#   eye_{S}_inner            inner eye corner (medial canthus)
+#   eye_{S}_outer            outer eye corner (lateral canthus)
 #   orbicularis_oculi_{S}    skin at the outer orbital rim (crow's feet)
 #   nose_bridge              middle of the nose's back (dorsum)
 #   nose_tip                 nose tip (pronasale)
@@ -40,6 +40,7 @@
 #   masseter_{S}             masseter belly on the jaw side
 #   chin                     chin point (pogonion)
 #   jaw_pivot_{S}            temporomandibular joint, in front of the ear (inner point; the jaw rotates about it)
+#   jaw_hinge                middle of the axis through both jaw joints (inner point)
 #   jaw_angle_{S}            jaw angle (gonion), on the skin
 #   ear_{S}                  outermost point of the ear (on the ear part)
 #   neck_base                centre of the neck cut (inner point)
@@ -65,10 +66,10 @@ lid_R_upper: [-3.1443, 0.4957, 8.6355]
 lid_L_upper: [3.1443, 0.4957, 8.6355]
 lid_R_lower: [-3.1344, -0.4433, 8.6255]
 lid_L_lower: [3.1344, -0.4433, 8.6255]
-eye_R_inner_corner: [-1.8684, -0.0068, 8.2097]
-eye_L_inner_corner: [1.8684, -0.0068, 8.2097]
-eye_R_outer_corner: [-4.4471, 0.0929, 7.9569]
-eye_L_outer_corner: [4.4471, 0.0929, 7.9569]
+eye_R_inner: [-1.8684, -0.0068, 8.2097]
+eye_L_inner: [1.8684, -0.0068, 8.2097]
+eye_R_outer: [-4.4471, 0.0929, 7.9569]
+eye_L_outer: [4.4471, 0.0929, 7.9569]
 orbicularis_oculi_R: [-5.0508, -0.1270, 7.3460]
 orbicularis_oculi_L: [5.0508, -0.1270, 7.3460]
 nose_bridge: [0.0000, -1.6310, 10.5059]
@@ -110,6 +111,7 @@ masseter_L: [6.4116, -6.1630, 2.9972]
 chin: [0.0000, -10.7338, 9.7375]
 jaw_pivot_R: [-5.3000, -1.3000, 0.9000]
 jaw_pivot_L: [5.3000, -1.3000, 0.9000]
+jaw_hinge: [0.0000, -1.3000, 0.9000]
 jaw_angle_R: [-6.1161, -8.9038, 0.8949]
 jaw_angle_L: [6.1161, -8.9038, 0.8949]
 ear_R: [-8.7798, -1.7655, -2.0781]

@@ -28,8 +28,8 @@ DESCRIPTIONS: dict[str, str] = {
     "eye_{S}_center": "eyeball centre (inner point; lid rotations pivot here)",
     "lid_{S}_upper": "middle of the upper lid margin",
     "lid_{S}_lower": "middle of the lower lid margin",
-    "eye_{S}_inner_corner": "inner eye corner (medial canthus)",
-    "eye_{S}_outer_corner": "outer eye corner (lateral canthus)",
+    "eye_{S}_inner": "inner eye corner (medial canthus)",
+    "eye_{S}_outer": "outer eye corner (lateral canthus)",
     "orbicularis_oculi_{S}": "skin at the outer orbital rim (crow's feet)",
     "nose_bridge": "middle of the nose's back (dorsum)",
     "nose_tip": "nose tip (pronasale)",
@@ -54,6 +54,7 @@ DESCRIPTIONS: dict[str, str] = {
     "masseter_{S}": "masseter belly on the jaw side",
     "chin": "chin point (pogonion)",
     "jaw_pivot_{S}": "temporomandibular joint, in front of the ear (inner point; the jaw rotates about it)",
+    "jaw_hinge": "middle of the axis through both jaw joints (inner point)",
     "jaw_angle_{S}": "jaw angle (gonion), on the skin",
     "ear_{S}": "outermost point of the ear (on the ear part)",
     "neck_base": "centre of the neck cut (inner point)",
@@ -134,8 +135,8 @@ def compute_landmarks(fld: HeadField, skin: Skin, ears: dict[str, Array]) -> dic
         out[f"eye_{side}_center"] = np.array(an.eye) * np.array([1.0 if side == "L" else -1.0, 1.0, 1.0])
         out[f"lid_{side}_upper"] = ring[n // 4]
         out[f"lid_{side}_lower"] = ring[3 * n // 4]
-        out[f"eye_{side}_outer_corner"] = ring[0]
-        out[f"eye_{side}_inner_corner"] = ring[n // 2]
+        out[f"eye_{side}_outer"] = ring[0]
+        out[f"eye_{side}_inner"] = ring[n // 2]
     mouth = skin.openings["mouth"]
     m2 = skin.positions[mouth.rings[2]]
     n = len(mouth.t)
@@ -148,6 +149,7 @@ def compute_landmarks(fld: HeadField, skin: Skin, ears: dict[str, Array]) -> dic
     out["mouth_center"] = 0.5 * (rim[n // 4] + rim[3 * n // 4])
     for side, sx in (("R", -1.0), ("L", 1.0)):
         out[f"jaw_pivot_{side}"] = np.array(an.tmj) * np.array([sx, 1.0, 1.0])
+    out["jaw_hinge"] = np.array(an.tmj) * np.array([0.0, 1.0, 1.0])
     for side in ("R", "L"):  # the outermost point of the ear part
         pts = ears[f"ear_{side}"]
         out[f"ear_{side}"] = pts[np.argmax(np.abs(pts[:, 0]))]
@@ -165,7 +167,8 @@ def compute_landmarks(fld: HeadField, skin: Skin, ears: dict[str, Array]) -> dic
     return ordered
 
 
-INNER_POINTS = ("eye_R_center", "eye_L_center", "jaw_pivot_R", "jaw_pivot_L", "mouth_center", "neck_base")
+INNER_POINTS = ("eye_R_center", "eye_L_center", "jaw_pivot_R", "jaw_pivot_L", "jaw_hinge", "mouth_center",
+                "neck_base")
 
 
 def landmarks_yaml(marks: dict[str, list[float] | float]) -> str:

@@ -1,5 +1,5 @@
 # ICT-FaceKit generic neutral mesh (MIT), read from ../shared/data; cm, +Y up, +Z front. Parts are its materials.
-# The muscles below are the standard rig (python -m benchmarks.muscle_rig --scale 1 ...) tuned for
+# The muscles below are the standard rig (python -m game.rig.standard --scale 1 ...) tuned for
 # benchmarks/ict_fidelity.py against the kit's ARKit expression shapes.
 mesh:
   obj: ../../../shared/data/ict_facekit/generic_neutral_mesh.obj

@@ -1,10 +1,10 @@
-"""The standard muscle rig, placed by landmarks: prints a scene's ``muscles:`` section for a head.
+"""The standard muscle rig, placed by landmarks: the ``muscles:`` section ``mimika rig`` writes for any head.
 
-Run ``python -m benchmarks.muscle_rig --scale S [--skin a,b] [--lids a,b] [--eyes R,L] [--jaw-rigid a,b]``.
-Muscles are written for the person's right side from landmark names plus offsets in centimetres (times
-``--scale``: 1 for a head in cm, 0.1 for decimetres); the left side is the mirror (x → −x, names _R → _L).
-The names match data/facs.yaml. Scenes keep the printed YAML, so they can be tuned by hand afterwards; this
-script is where the placement tuned on ICT-FaceKit (benchmarks/ict_fidelity.py) is recorded.
+Muscles are written for the person's right side from landmark names plus offsets in centimetres in the scene
+frame (x the viewer's right, y up, z front); ``rig`` scales them to the head's units, turns them into the OBJ's
+axes and mirrors the left side (x → −x, names _R → _L). The names match data/facs.yaml. Scenes keep the written
+YAML, so they can be tuned by hand afterwards; this module is where the placement tuned on ICT-FaceKit
+(benchmarks/ict_fidelity.py) is recorded. ``python -m game.rig.standard --scale S …`` prints the section alone.
 """
 
 from __future__ import annotations
@@ -12,6 +12,8 @@ from __future__ import annotations
 import argparse
 import re
 from typing import Any
+
+import numpy as np
 
 Spec = dict[str, Any]
 
@@ -140,13 +142,25 @@ def fmt(value: Any) -> str:
     raise TypeError(value)
 
 
-def scaled(spec: Spec, scale: float, groups: dict[str, list[str]]) -> Spec:
+def _vector(values: list[float], scale: float, frame: np.ndarray | None) -> list[float]:
+    """A frame vector (x right, y up, z front) in the OBJ's axes, times ``scale``."""
+    v = np.asarray(values, dtype=np.float64) * scale
+    if frame is not None:
+        v = frame.T @ v
+    return [round(float(x), 5) + 0.0 for x in v]
+
+
+def scaled(spec: Spec, scale: float, groups: dict[str, list[str]], frame: np.ndarray | None = None) -> Spec:
+    """One muscle for a head: offsets and lengths times ``scale``, offsets and axes turned by ``frame`` (the
+    mesh's rows right, up, front; None keeps them), object groups (``LIDS``…) replaced by the head's objects."""
     out: Spec = {}
     for key, value in spec.items():
         if isinstance(value, dict) and "offset" in value:
-            value = {"at": value["at"], "offset": [round(v * scale, 5) for v in value["offset"]]}
+            value = {"at": value["at"], "offset": _vector(value["offset"], scale, frame)}
         elif isinstance(value, list) and value and isinstance(value[0], dict):
-            value = [{"at": v["at"], "offset": [round(x * scale, 5) for x in v["offset"]]} for v in value]
+            value = [{"at": v["at"], "offset": _vector(v["offset"], scale, frame)} for v in value]
+        elif key == "axis":
+            value = _vector(value, 1.0, frame)
         elif key in LENGTHS and not (spec["type"] == "sheet" and key.startswith("falloff")):
             value = value * scale  # (a sheet's falloff is a fraction of each fibre's length)
         elif isinstance(value, str) and value in groups:
@@ -157,18 +171,18 @@ def scaled(spec: Spec, scale: float, groups: dict[str, list[str]]) -> Spec:
     return out
 
 
-def rig(scale: float, groups: dict[str, list[str]], gaze: bool) -> list[Spec]:
+def rig(scale: float, groups: dict[str, list[str]], gaze: bool, frame: np.ndarray | None = None) -> list[Spec]:
     out = []
     for spec in SIDED:
-        out.append(scaled(spec, scale, groups))
+        out.append(scaled(spec, scale, groups, frame))
         left = dict(groups)
         left["EYE_R"] = groups.get("EYE_L", [])
-        out.append(scaled(mirror(spec), scale, left))
-    out += [scaled(spec, scale, groups) for spec in MIDLINE]
+        out.append(scaled(mirror(spec), scale, left, frame))
+    out += [scaled(spec, scale, groups, frame) for spec in MIDLINE]
     if gaze:
         for spec in GAZE:
-            out.append(scaled(spec, scale, groups))
-            out.append(scaled(mirror(spec) | {"objects": "EYE_L"}, scale, groups))
+            out.append(scaled(spec, scale, groups, frame))
+            out.append(scaled(mirror(spec) | {"objects": "EYE_L"}, scale, groups, frame))
     return out
 
 
