@@ -1,11 +1,12 @@
 """How close do our action units come to ICT-FaceKit's ARKit shapes? (python -m benchmarks.ict_fidelity)
 
-For every AU with an ARKit counterpart, the AU intensity is fitted (bounded 1-D least squares; the fit is
-nonlinear only where the AU drives a rotation) so the displacement field over the face (part M_Face) is as close
-as possible to the ARKit delta, then we report the cosine similarity of the two fields (3·N vectors), the
-relative residual ‖ours − ARKit‖ / ‖ARKit‖, and the relative magnitude error |‖ours‖ − ‖ARKit‖| / ‖ARKit‖.
-Positions compare directly: MeshData.rest is indexed by the OBJ's v lines, as the deltas are.
-Writes docs/fidelity.md (``--no-write`` to only print).
+For every AU with an ARKit counterpart the AU is applied at intensity 1.0, with no fitted scale, and its
+displacement field over every drawn part (skin, back of the head, teeth and gums, eyes, lashes) is compared
+with the ARKit delta: the cosine similarity of the two fields (3·N vectors) and the magnitude ratio
+‖ours‖ / ‖ARKit‖. The goals are cosine ≥ 0.85 and a ratio in [0.8, 1.25]. As an extra column the intensity that
+fits the ARKit shape best (bounded 1-D least squares; nonlinear only where the AU drives a rotation) is kept,
+with the cosine there. Positions compare directly: MeshData.rest is indexed by the OBJ's v lines, as the deltas
+are. Writes docs/fidelity.md (``--no-write`` to only print).
 """
 
 from __future__ import annotations
@@ -21,13 +22,14 @@ from scipy.optimize import minimize_scalar
 from engine.deform.evaluate import evaluate
 from engine.deform.influence import pack
 from engine.geometry.mesh import face_normal_sums
-from engine.scene.build import load_scene
+from engine.scene.build import Scene, load_scene
 
 ROOT = Path(__file__).resolve().parents[1]
 SCENE = ROOT / "tests" / "scenes" / "ict.yaml"
 DELTAS = ROOT.parent / "shared" / "data" / "ict_facekit" / "ict_expression_deltas_f16.npz"
 REPORT = ROOT / "docs" / "fidelity.md"
-GOAL = 0.8
+COSINE_GOAL = 0.85
+RATIO_GOAL = (0.8, 1.25)
 
 # (our term, ARKit shape). ICT splits browInnerUp into _L/_R; ARKit _L/_R are the person's left/right.
 PAIRS = [
@@ -69,58 +71,89 @@ def fit(field, target: np.ndarray) -> tuple[float, np.ndarray]:
     return s, field(s)
 
 
-def run(scene_path: Path = SCENE) -> list[dict]:
-    scene = load_scene(scene_path)
-    mesh, spec = scene.mesh, scene.spec
-    influence = pack(scene.bases, mesh.rest, mesh.triangles, face_normal_sums(mesh.rest, mesh.triangles))
-    slots = {d.name: i for i, d in enumerate(spec.deformers)}
-    ranges = np.array([d.range for d in spec.deformers])
-    face = mesh.part_positions["M_Face"]
-    deltas = np.load(DELTAS)
+def cosine(a: np.ndarray, b: np.ndarray) -> float:
+    a, b = a.ravel(), b.ravel()
+    return float(a @ b / max(np.linalg.norm(a) * np.linalg.norm(b), 1e-30))
+
+
+class Fields:
+    """Displacement fields of a built scene over its drawn positions, for any FACS terms."""
+
+    def __init__(self, scene: Scene):
+        mesh, spec = scene.mesh, scene.spec
+        self.scene = scene
+        self.influence = pack(scene.bases, mesh.rest, mesh.triangles, face_normal_sums(mesh.rest, mesh.triangles))
+        self.slots = {d.name: i for i, d in enumerate(spec.deformers)}
+        self.ranges = np.array([d.range for d in spec.deformers])
+        self.drawn = np.unique(mesh.triangles)
+
+    def __call__(self, terms: dict[str, float], scale: float = 1.0) -> np.ndarray:
+        mesh = self.scene.mesh
+        c = np.zeros(len(self.slots))
+        for name, w in self.scene.spec.facs.resolve(terms).items():
+            c[self.slots[name]] += scale * w
+        c = np.clip(c, self.ranges[:, 0], self.ranges[:, 1])
+        pos, _ = evaluate(mesh.rest, mesh.normals, self.influence, c)
+        return (pos - mesh.rest)[self.drawn]
+
+
+def load_deltas(drawn: np.ndarray, path: Path = DELTAS) -> dict[str, np.ndarray]:
+    deltas = np.load(path)
+    return {arkit: deltas[arkit].astype(np.float64)[drawn] for _, arkit in PAIRS}
+
+
+def compare(fields: Fields, targets: dict[str, np.ndarray], pairs=PAIRS, with_fit: bool = True) -> list[dict]:
     rows = []
-    for term, arkit in PAIRS:
-        weights = spec.facs.resolve({term: 1.0})
-
-        def field(s: float, weights=weights) -> np.ndarray:
-            c = np.zeros(len(slots))
-            for name, w in weights.items():
-                c[slots[name]] = s * w
-            c = np.clip(c, ranges[:, 0], ranges[:, 1])
-            pos, _ = evaluate(mesh.rest, mesh.normals, influence, c)
-            return (pos - mesh.rest)[face]
-
-        target = deltas[arkit].astype(np.float64)[face]
-        s, ours = fit(field, target)
-        a, b = ours.ravel(), target.ravel()
-        norm_t = float(np.linalg.norm(b))
-        cos = float(a @ b / max(np.linalg.norm(a) * norm_t, 1e-30))
-        rows.append({"au": term, "arkit": arkit, "intensity": s, "cosine": cos,
-                     "residual": float(np.linalg.norm(a - b)) / norm_t,
-                     "magnitude": abs(float(np.linalg.norm(a)) - norm_t) / norm_t,
-                     "max_cm": float(np.linalg.norm(target, axis=1).max())})
+    for term, arkit in pairs:
+        target = targets[arkit]
+        ours = fields({term: 1.0})
+        norm_t = float(np.linalg.norm(target))
+        row = {"au": term, "arkit": arkit, "cosine": cosine(ours, target),
+               "ratio": float(np.linalg.norm(ours)) / norm_t,
+               "max_cm": float(np.linalg.norm(target, axis=1).max())}
+        if with_fit:
+            s, at_fit = fit(lambda s, term=term: fields({term: s}), target)
+            row |= {"intensity": s, "fit_cosine": cosine(at_fit, target)}
+        rows.append(row)
     return rows
 
 
+def run(scene_path: Path = SCENE) -> list[dict]:
+    fields = Fields(load_scene(scene_path))
+    return compare(fields, load_deltas(fields.drawn))
+
+
+def meets(row: dict) -> tuple[bool, bool]:
+    return row["cosine"] >= COSINE_GOAL, RATIO_GOAL[0] <= row["ratio"] <= RATIO_GOAL[1]
+
+
 def markdown(rows: list[dict]) -> str:
-    met = sum(r["cosine"] >= GOAL for r in rows)
+    goals = [meets(r) for r in rows]
+    cos_met = sum(c for c, _ in goals)
+    ratio_met = sum(m for _, m in goals)
+    both = sum(c and m for c, m in goals)
+    lo, hi = RATIO_GOAL
     out = [
         "# Fidelity against ICT-FaceKit's ARKit shapes",
         "",
         "Generated by `python -m benchmarks.ict_fidelity` (scene `tests/scenes/ict.yaml`, AU library",
-        "`data/facs.yaml`). For each action unit the intensity is fitted to the ARKit shape (least squares over",
-        "the face part `M_Face`, 18k+ vertices); *cosine* is the cosine similarity of the two displacement fields",
-        "(all vertices, 3 components each), *residual* is ‖ours − ARKit‖ / ‖ARKit‖, *magnitude* is the relative",
-        "error of the field's norm, *max* the largest ARKit displacement in cm.",
+        "`data/facs.yaml`). Each action unit is applied at **intensity 1.0, with no fitted scale**, and its",
+        "displacement field over every drawn part (skin, back of the head, teeth and gums, eyeballs, lashes: "
+        "all 3 components",
+        "of every position) is compared with the ARKit shape: *cosine* is the cosine similarity of the two fields,",
+        "*ratio* is ‖ours‖ / ‖ARKit‖. The extra columns give the intensity that would fit the ARKit shape best",
+        "(least squares) and the cosine there; *max* is the largest ARKit displacement in cm.",
         "",
-        f"Goal: cosine ≥ {GOAL}. Met by {met} of {len(rows)}.",
+        f"Goals: cosine ≥ {COSINE_GOAL} (met by {cos_met} of {len(rows)}), ratio in [{lo}, {hi}] "
+        f"(met by {ratio_met} of {len(rows)}); both: {both} of {len(rows)}.",
         "",
-        "| AU | ARKit | intensity | cosine | residual | magnitude | max (cm) |",
-        "|---|---|---:|---:|---:|---:|---:|",
+        f"| AU | ARKit | cosine | ratio | cos ≥ {COSINE_GOAL} | ratio in [{lo}, {hi}] | fitted intensity | "
+        "cosine at fit | max (cm) |",
+        "|---|---|---:|---:|:---:|:---:|---:|---:|---:|",
     ]
-    for r in rows:
-        mark = "" if r["cosine"] >= GOAL else " ✗"
-        out.append(f"| {r['au']} | {r['arkit']} | {r['intensity']:.2f} | {r['cosine']:.3f}{mark} | "
-                   f"{r['residual']:.3f} | {r['magnitude']:.3f} | {r['max_cm']:.2f} |")
+    for r, (c, m) in zip(rows, goals, strict=True):
+        out.append(f"| {r['au']} | {r['arkit']} | {r['cosine']:.3f} | {r['ratio']:.2f} | {'✓' if c else '✗'} | "
+                   f"{'✓' if m else '✗'} | {r['intensity']:.2f} | {r['fit_cosine']:.3f} | {r['max_cm']:.2f} |")
     return "\n".join(out) + "\n"
 
 
@@ -141,11 +174,40 @@ def main(argv: list[str] | None = None) -> int:
 
 
 EXTRA = """
-## Notes
+## Which goals are not met, and why
 
-- ARKit shapes are sculpted whole-face targets; a muscle moves skin only inside its cone or ellipse, so the
-  broad, low-amplitude motion ARKit spreads over the cheeks and neck is where most of the residual sits.
-- `AU45` (blink) is compared with `eyeBlink`, `AU5` with `eyeWide`, `AU6`/`AU7` with `cheekSquint`/`eyeSquint`.
+The ratio goal is met everywhere: strengths in game/rig/standard.py (and the AU weights in data/facs.yaml where an
+AU mixes muscles) are set so that intensity 1.0 moves as far as the artist's shape. The cosine goal is a matter of
+shape, and seven AUs (both sides each) stay below it:
+
+- `AU1` (≈0.80): browInnerUp lifts the whole inner forehead and slightly the scalp behind it, a broad sculpted
+  field; the frontalis sheet's fibres move skin along cones from the brow, and no placement found by bounded
+  searches (±3 cm around the current one) gets past 0.81; even the best non-negative mix of every muscle of the
+  rig reaches only 0.83.
+- `AU6` (≈0.76): cheekSquint lifts the cheek to the jaw line and lowers the brow a little; the orbital
+  orbicularis is a sphincter sector, and with the lids it reaches 0.76 (the best mix of it, the lids, levator labii and zygomatic major:
+  0.81).
+- `AU9` (≈0.82), `AU10` (≈0.81): the sneer and the upper-lip raise fold the nasolabial region in a way one Waters
+  cone (plus levator_nasi at 0.3 for AU10) does not reproduce; the best mixes (levator labii, corrugator and
+  orbicularis oculi added to AU9, zygomatic major to AU10) reach 0.84 and 0.83, still short.
+- `AU15` (≈0.80), `AU16` (≈0.79): mouthFrown and mouthLowerDown also move the chin and the other lip; one linear
+  muscle (with a trace of jaw for AU16) cannot, and a search that moves the depressor_labii origin under the jaw
+  into the neck (and the insertion in front of the lip) gained only 0.025, so it stays on the bone.
+- `AU22` (≈0.83): the funnel is a mix (pucker, orbicularis oris, depressor and levator labii) whose weights are the
+  least-squares best ones; the shape of each part limits it.
+
+## Lids, lashes and lips
+
+- The eyelid muscles include the lash object (`M_EyeLashes`), and the upper lid's weights reach far enough
+  (`shell` 2.1 radii, `margin` 45°, `width` 2.6 cm) for the whole upper lash row to turn with the lid: the lashes
+  carry most of eyeBlink's motion, which is why blink was at 0.47 before. The lids rotate about the eyeball
+  centre, so they close (AU43/45: the upper margin is carried 14 % past a point just above the lower lid's) without entering the
+  eyeball. `AU5` is `lid_upper` at −0.27: the same wide lid weights open it as far as eyeWide.
+- Lips part: `lips_part` (kind `lip_part`, engine/face/kinds/lip_part.py) turns the lower lip about the jaw
+  hinge with the weight the jaw's plane weight leaves out where the lips touch, found by distance along the
+  surface from a point on each lip, and moves the lower teeth, gums and tongue rigidly (a plane through the hinge
+  cannot split ICT's teeth: the upper incisors reach below the lower ones' tips). `AU25` fires it alone (0.12),
+  `AU26` fires jaw and lips_part at 0.6 and `AU27` at 1.0 (the jaw turns 36° at 1.0; jawOpen is ≈ 22°).
 - The ICT eyeballs do not move in `eyeLook*`, so gaze (AU61–64) has no counterpart here.
 
 ## Where the placement is anatomy and where it is only a direction field
@@ -154,32 +216,26 @@ Placements were found by bounded Nelder-Mead searches against these shapes (game
 them). Where the search was bounded to anatomical regions the muscle sits where the real one does:
 
 - `levator_labii`: origin on the infraorbital margin below the eye, insertion in the upper lip lateral to the
-  philtrum. `AU10` also fires `levator_nasi` at 0.3 (the alaeque nasi part of the same muscle).
-- `depressor_labii`: origin on the mandible's lower border lateral to the symphysis, insertion in the lower
-  lip. A search that let the origin go under the jaw into the neck gained only 0.01 (0.786), so it stays on
-  the bone. `AU16` adds a jaw component (0.025).
+  philtrum (a search that let the origin move onto the eyeball gained 0.01 and was not kept).
+- `depressor_labii`: origin on the mandible's lower border lateral to the symphysis, insertion in the lower lip.
 - `lid_lower`: a rotation about the eyeball centre whose axis is tilted from the right axis toward up, so the
-  lower lid and the skin below it rise toward the medial canthus (the palpebral orbicularis pulls toward the
-  medial palpebral ligament); it reaches 120° beyond the margin, i.e. into the upper cheek.
-- `orbicularis_oculi` (AU6): the orbital ring's lower part as a sphincter sector centred 1.9 cm lateral of the
-  eye centre, with `sideways: 0.05` (the arc below the eye mostly rises as it shortens) and `profile: smooth`.
-  Its ellipse is 22 cm tall, far beyond the real muscle, because ARKit's cheekSquint lifts the whole cheek
-  down to the jaw line: the lower part of that ellipse stands for passive tissue pushed up, not muscle.
-- `mentalis` (AU17) is not a Waters cone: a cone from its real origin (the incisive fossa, below the lower
-  incisors) opens downward and cannot reach the lower lip, which mouthShrugLower pushes up and forward. It is
-  modelled as the lower half of an ellipse around the mouth centre squeezed upward (`sideways: 0`, with
-  `protrude`): the chin boss pushed toward the mouth. The centre is the mouth, not a point in the air.
+  lower lid and the skin below it rise toward the medial canthus; it reaches 120° beyond the margin, i.e. into the
+  upper cheek. Its angle is half the one that would close it onto the upper lid (`overshoot` 0.5): eyeSquint
+  raises the lower lid only a little.
+- `orbicularis_oculi` (AU6): the orbital ring's lower part as a sphincter sector centred 2 cm lateral of the eye
+  centre, with `sideways: 0.02` (the arc below the eye mostly rises as it shortens) and `profile: smooth`. Its
+  ellipse is 21 cm tall, far beyond the real muscle, because ARKit's cheekSquint lifts the whole cheek down to the
+  jaw line: the lower part of that ellipse stands for passive tissue pushed up, not muscle.
+- `mentalis` (AU17) is not a Waters cone: a cone from its real origin (the incisive fossa) opens downward and
+  cannot reach the lower lip, which mouthShrugLower pushes up and forward. It is the lower half of an ellipse
+  around the mouth centre squeezed upward (`sideways: 0`, with `protrude`); AU17 adds zygomatic minor at 0.25,
+  since the shrug also lifts the upper lip a little.
 
-Still off-anatomy from the earlier search (left as they were, since their AUs meet the goal): the
-`corrugator` attachments lie 5–7 cm in front of the face (glabella + (±4.3, −6.8, 7.2) cm) and the
-`levator_nasi` attachments about 2 cm in front of the forehead skin above the inner canthus. They work as
-direction fields (the skin moves toward a point), not as muscles with bone origins. The MakeHuman scene
-(tests/scenes/makehuman.yaml) places its corrugator and levator_nasi on the bone (glabella, frontal process
-of the maxilla) instead, tuned by eye rather than against ARKit.
-
-Below the goal: `AU6` (0.796; a sphincter cannot also make ARKit's slight brow lowering across the forehead
-and the motion near the lip corner) and `AU16` (0.769; mouthLowerDown also moves the upper lip and the chin
-down and back, which one linear muscle plus a small jaw rotation does not reproduce).
+Off-anatomy, as direction fields (the skin moves toward a point), not muscles with bone origins: the
+`corrugator` attachments lie 5–7 cm in front of the face (glabella + (±4.3, −6.8, 7.2) cm), the `levator_nasi`
+attachments about 3 cm in front of the forehead skin above the inner canthus, and `lips_pucker`'s ellipse is
+18 cm wide (the pucker gathers the cheeks toward the mouth). The MakeHuman scene (tests/scenes/makehuman.yaml)
+places its corrugator and levator_nasi on the bone instead, tuned by eye rather than against ARKit.
 """
 
 

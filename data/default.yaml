@@ -18,30 +18,30 @@ zones:
   - name: brow_R
     shape: rectangle
     corners:
-      - {at: brow_R_outer, offset: [-0.7, -0.9, -1.5]}
-      - {at: brow_R_inner, offset: [0.0, -0.9, -1.5]}
-      - {at: brow_R_inner, offset: [0.0, 1.7, 1.0]}
-      - {at: brow_R_outer, offset: [-0.7, 1.7, 2.0]}
+      - {at: brow_R_outer, offset: [-0.5336, -0.3805, -0.5937]}
+      - {at: brow_R_inner, offset: [-0.3527, -1.0617, -1.5266]}
+      - {at: brow_R_inner, offset: [-0.3527, 1.5383, 0.9734]}
+      - {at: brow_R_outer, offset: [-0.5336, 2.2195, 2.9063]}
     keys: {increase: Q, decrease: A}
     range: [-0.5, 0.5]
     rate: 0.8
   - name: brow_inner
     shape: rectangle
     corners:
-      - {at: brow_R_inner, offset: [0.0, -0.9, -1.5]}
-      - {at: brow_L_inner, offset: [0.0, -0.9, -1.5]}
-      - {at: brow_L_inner, offset: [0.0, 1.7, 1.0]}
-      - {at: brow_R_inner, offset: [0.0, 1.7, 1.0]}
+      - {at: brow_R_inner, offset: [-0.3527, -1.0617, -1.5266]}
+      - {at: brow_L_inner, offset: [0.3527, -1.0617, -1.5266]}
+      - {at: brow_L_inner, offset: [0.3527, 1.5383, 0.9734]}
+      - {at: brow_R_inner, offset: [-0.3527, 1.5383, 0.9734]}
     keys: {increase: W, decrease: S}
     range: [-0.5, 0.5]
     rate: 0.8
   - name: brow_L
     shape: rectangle
     corners:
-      - {at: brow_L_inner, offset: [0.0, -0.9, -1.5]}
-      - {at: brow_L_outer, offset: [0.7, -0.9, -1.5]}
-      - {at: brow_L_outer, offset: [0.7, 1.7, 2.0]}
-      - {at: brow_L_inner, offset: [0.0, 1.7, 1.0]}
+      - {at: brow_L_inner, offset: [0.3527, -1.0617, -1.5266]}
+      - {at: brow_L_outer, offset: [0.5336, -0.3805, -0.5937]}
+      - {at: brow_L_outer, offset: [0.5336, 2.2195, 2.9063]}
+      - {at: brow_L_inner, offset: [0.3527, 1.5383, 0.9734]}
     keys: {increase: E, decrease: D}
     range: [-0.5, 0.5]
     rate: 0.8
@@ -82,7 +82,7 @@ muscles:
     type: sheet
     fibres: 4
     attachments: [{at: forehead_center, offset: [-0.79, 1.98, 0.78]}, {at: forehead_center, offset: [-5.51, 2.39, -0.51]}]
-    insertions: [{at: brow_R_inner, offset: [-0.29, -0.11, 1.92]}, {at: brow_R_inner, offset: [-3.08, 1.52, 0.48]}]
+    insertions: [{at: brow_R_inner, offset: [-0.6427, -0.2717, 1.8934]}, {at: brow_R_inner, offset: [-3.4327, 1.3583, 0.4534]}]
     angle: 31.88
     falloff_start: 1
     falloff_end: 1.4
@@ -92,7 +92,7 @@ muscles:
     type: sheet
     fibres: 4
     attachments: [{at: forehead_center, offset: [0.79, 1.98, 0.78]}, {at: forehead_center, offset: [5.51, 2.39, -0.51]}]
-    insertions: [{at: brow_L_inner, offset: [0.29, -0.11, 1.92]}, {at: brow_L_inner, offset: [3.08, 1.52, 0.48]}]
+    insertions: [{at: brow_L_inner, offset: [0.6427, -0.2717, 1.8934]}, {at: brow_L_inner, offset: [3.4327, 1.3583, 0.4534]}]
     angle: 31.88
     falloff_start: 1
     falloff_end: 1.4
@@ -102,7 +102,7 @@ muscles:
     type: sheet
     fibres: 4
     attachments: [{at: forehead_center, offset: [-3.04, 2.98, -1.61]}, {at: forehead_center, offset: [-7.92, 1.65, -3.6]}]
-    insertions: [{at: brow_R_mid, offset: [-0.64, 0.19, 1.32]}, {at: brow_R_outer, offset: [0.77, 0.33, 1.12]}]
+    insertions: [{at: brow_R_mid, offset: [-0.5998, 0.151, 1.3497]}, {at: brow_R_outer, offset: [0.9364, 0.8495, 2.0263]}]
     angle: 34.01
     falloff_start: 1
     falloff_end: 1.25
@@ -112,7 +112,7 @@ muscles:
     type: sheet
     fibres: 4
     attachments: [{at: forehead_center, offset: [3.04, 2.98, -1.61]}, {at: forehead_center, offset: [7.92, 1.65, -3.6]}]
-    insertions: [{at: brow_L_mid, offset: [0.64, 0.19, 1.32]}, {at: brow_L_outer, offset: [-0.77, 0.33, 1.12]}]
+    insertions: [{at: brow_L_mid, offset: [0.5998, 0.151, 1.3497]}, {at: brow_L_outer, offset: [-0.9364, 0.8495, 2.0263]}]
     angle: 34.01
     falloff_start: 1
     falloff_end: 1.25
@@ -121,14 +121,14 @@ muscles:
   - name: corrugator_R
     type: linear
     attachment: {at: glabella, offset: [-0.8, -0.7, -0.6]}
-    insertion: {at: brow_R_mid, offset: [0, 0.3, 0]}
+    insertion: {at: brow_R_mid, offset: [0.0402, 0.261, 0.0297]}
     angle: 60
     strength: 0.35
     slide: true
   - name: corrugator_L
     type: linear
     attachment: {at: glabella, offset: [0.8, -0.7, -0.6]}
-    insertion: {at: brow_L_mid, offset: [0, 0.3, 0]}
+    insertion: {at: brow_L_mid, offset: [-0.0402, 0.261, 0.0297]}
     angle: 60
     strength: 0.35
     slide: true
@@ -344,7 +344,7 @@ muscles:
     objects: [skin]
   - name: procerus
     type: linear
-    attachment: {at: nose_bridge, offset: [0, -1.2, 0.2]}
+    attachment: {at: nose_bridge, offset: [0, -2.9326, 1.0136]}
     insertion: {at: glabella, offset: [0, 0.8, 0]}
     angle: 35
     strength: 0.35
@@ -387,6 +387,16 @@ muscles:
     blend: [-0.7, 3]
     fade: [40, 75]
     rigid: [mouth]
+  - name: lips_part
+    type: lip_part
+    pivot: jaw_pivot_R
+    mouth: mouth_center
+    angle: 25
+    blend: [-0.7, 3]
+    fade: [40, 75]
+    upper: upper_lip_center
+    lower: lower_lip_center
+    corner: lip_corner_R
   - name: gaze_yaw_R
     type: gaze
     objects: [eye_R]

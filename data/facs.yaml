@@ -22,16 +22,16 @@ action_units:
     L: {corrugator_L: 1.0}
   AU5:
     name: upper lid raiser
-    R: {lid_upper_R: -0.5}
-    L: {lid_upper_L: -0.5}
+    R: {lid_upper_R: -0.27}
+    L: {lid_upper_L: -0.27}
   AU6:
     name: cheek raiser
-    R: {orbicularis_oculi_R: 1.0, lid_lower_R: 0.15}
-    L: {orbicularis_oculi_L: 1.0, lid_lower_L: 0.15}
+    R: {orbicularis_oculi_R: 0.75, lid_lower_R: 0.47, lid_upper_R: 0.1}
+    L: {orbicularis_oculi_L: 0.75, lid_lower_L: 0.47, lid_upper_L: 0.1}
   AU7:
     name: lid tightener
-    R: {lid_lower_R: 0.6, lid_upper_R: 0.12, orbicularis_oculi_R: 0.25}
-    L: {lid_lower_L: 0.6, lid_upper_L: 0.12, orbicularis_oculi_L: 0.25}
+    R: {lid_lower_R: 0.6, lid_upper_R: 0.05, orbicularis_oculi_R: 0.15}
+    L: {lid_lower_L: 0.6, lid_upper_L: 0.05, orbicularis_oculi_L: 0.15}
   AU9:
     name: nose wrinkler
     muscles: {procerus: 0.5}
@@ -64,7 +64,7 @@ action_units:
     L: {depressor_labii_L: 1.0}
   AU17:
     name: chin raiser
-    muscles: {mentalis: 1.0}
+    muscles: {mentalis: 1.0, zygomatic_minor_R: 0.25, zygomatic_minor_L: 0.25}
   AU18:
     name: lip pucker
     muscles: {lips_pucker: 1.0, orbicularis_oris: 0.4}
@@ -74,9 +74,9 @@ action_units:
     L: {risorius_L: 1.0}
   AU22:
     name: lip funneler
-    muscles: {lips_pucker: 0.8, jaw: 0.08}
-    R: {depressor_labii_R: 0.4, levator_labii_R: 0.3}
-    L: {depressor_labii_L: 0.4, levator_labii_L: 0.3}
+    muscles: {lips_pucker: 0.8, orbicularis_oris: 0.57}
+    R: {depressor_labii_R: 0.82, levator_labii_R: 0.75}
+    L: {depressor_labii_L: 0.82, levator_labii_L: 0.75}
   AU23:
     name: lip tightener
     muscles: {orbicularis_oris: 1.0}
@@ -85,15 +85,15 @@ action_units:
     muscles: {orbicularis_oris: 0.5, mentalis: 0.5}
   AU25:
     name: lips part
-    muscles: {jaw: 0.05}
+    muscles: {lips_part: 0.12}
     R: {depressor_labii_R: 0.4}
     L: {depressor_labii_L: 0.4}
   AU26:
     name: jaw drop
-    muscles: {jaw: 0.5}
+    muscles: {jaw: 0.6, lips_part: 0.6}
   AU27:
     name: mouth stretch
-    muscles: {jaw: 1.0}
+    muscles: {jaw: 1.0, lips_part: 1.0}
     R: {risorius_R: 0.2}
     L: {risorius_L: 0.2}
   AU41:

@@ -15,11 +15,11 @@ from collections.abc import Callable
 
 from engine.core.errors import MimikaError
 from engine.core.log import log
-from game.commands import check, dataset, edit, export, head, render
+from game.commands import check, dataset, edit, export, head, render, rig
 from game.options import common_parents
 
 EXIT_USAGE = 2
-COMMANDS = (edit, check, render, head, export, dataset)  # in the order `mimika --help` lists them
+COMMANDS = (edit, check, render, rig, head, export, dataset)  # in the order `mimika --help` lists them
 
 
 class _Parser(argparse.ArgumentParser):

@@ -5,9 +5,9 @@
 #   forehead_center          middle of the forehead, on the skin
 #   glabella                 between the brows, above the nose
 #   nasion                   deepest point of the nose bridge between the eyes
-#   brow_{S}_inner           inner end of the brow (corrugator pulls it)
+#   brow_{S}_inner           inner end of the brow hair (corrugator pulls it)
 #   brow_{S}_mid             middle of the brow arch
-#   brow_{S}_outer           outer end of the brow
+#   brow_{S}_outer           outer end of the brow hair
 #   frontalis_{S}            frontalis muscle: upper forehead point above the brow middle
 #   corrugator_{S}           corrugator origin: bone just above the nose end of the brow
 #   procerus                 procerus origin on the nose bridge
@@ -17,7 +17,7 @@
 #   eye_{S}_inner            inner eye corner (medial canthus)
 #   eye_{S}_outer            outer eye corner (lateral canthus)
 #   orbicularis_oculi_{S}    skin at the outer orbital rim (crow's feet)
-#   nose_bridge              middle of the nose's back (dorsum)
+#   nose_bridge              the nose's back (dorsum) at the height of the eyes
 #   nose_tip                 nose tip (pronasale)
 #   nostril_{S}              nostril opening, under the nose
 #   nasalis_{S}              side of the nose (nasalis)
@@ -49,12 +49,12 @@
 forehead_center: [0.0000, 5.4737, 8.9643]
 glabella: [0.0000, 1.6069, 9.8563]
 nasion: [0.0000, 0.6541, 9.7579]
-brow_R_inner: [-1.6277, 1.8062, 9.6731]
-brow_L_inner: [1.6277, 1.8062, 9.6731]
-brow_R_mid: [-3.1302, 2.0277, 9.4372]
-brow_L_mid: [3.1302, 2.0277, 9.4372]
-brow_R_outer: [-5.0225, 1.7288, 8.2126]
-brow_L_outer: [5.0225, 1.7288, 8.2126]
+brow_R_inner: [-1.2750, 1.9679, 9.6997]
+brow_L_inner: [1.2750, 1.9679, 9.6997]
+brow_R_mid: [-3.1704, 2.0667, 9.4075]
+brow_L_mid: [3.1704, 2.0667, 9.4075]
+brow_R_outer: [-5.1889, 1.2093, 7.3063]
+brow_L_outer: [5.1889, 1.2093, 7.3063]
 frontalis_R: [-3.0014, 4.8840, 8.5519]
 frontalis_L: [3.0014, 4.8840, 8.5519]
 corrugator_R: [-1.2803, 1.4702, 9.7422]
@@ -72,7 +72,7 @@ eye_R_outer: [-4.4471, 0.0929, 7.9569]
 eye_L_outer: [4.4471, 0.0929, 7.9569]
 orbicularis_oculi_R: [-5.0508, -0.1270, 7.3460]
 orbicularis_oculi_L: [5.0508, -0.1270, 7.3460]
-nose_bridge: [0.0000, -1.6310, 10.5059]
+nose_bridge: [0.0000, 0.1016, 9.6923]
 nose_tip: [0.0000, -3.6027, 11.7963]
 nostril_R: [-0.6299, -4.9241, 10.5240]
 nostril_L: [0.6299, -4.9241, 10.5240]

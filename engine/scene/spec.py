@@ -133,7 +133,7 @@ def resolve_path(base: Path, name: str, file: str, line: int | None, what: str) 
         raise SceneError(f"{what} path '{name[:80]}' cannot be used: {exc}", file, line) from None
 
 
-def _load_landmarks(path: Path, scene_file: str, line: int) -> dict[str, Any]:
+def load_landmarks(path: Path, scene_file: str, line: int) -> dict[str, Any]:
     if not is_file(path):
         raise SceneError(f"landmarks file '{path}' not found", scene_file, line)
     data = load_yaml(path)
@@ -214,7 +214,7 @@ def load_scene_spec(path: Path | str, reserved_keys: dict[str, str] | None = Non
     landmarks: dict[str, Any] = {}
     if top["landmarks"] is not None:
         line = doc.line_of("landmarks")
-        landmarks = _load_landmarks(resolve_path(path.parent, top["landmarks"], file, line, "'landmarks'"), file,
+        landmarks = load_landmarks(resolve_path(path.parent, top["landmarks"], file, line, "'landmarks'"), file,
                                     line)
     cam = CameraSpec()
     if top["camera"] is not None:

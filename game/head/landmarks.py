@@ -19,9 +19,9 @@ DESCRIPTIONS: dict[str, str] = {
     "forehead_center": "middle of the forehead, on the skin",
     "glabella": "between the brows, above the nose",
     "nasion": "deepest point of the nose bridge between the eyes",
-    "brow_{S}_inner": "inner end of the brow (corrugator pulls it)",
+    "brow_{S}_inner": "inner end of the brow hair (corrugator pulls it)",
     "brow_{S}_mid": "middle of the brow arch",
-    "brow_{S}_outer": "outer end of the brow",
+    "brow_{S}_outer": "outer end of the brow hair",
     "frontalis_{S}": "frontalis muscle: upper forehead point above the brow middle",
     "corrugator_{S}": "corrugator origin: bone just above the nose end of the brow",
     "procerus": "procerus origin on the nose bridge",
@@ -31,7 +31,7 @@ DESCRIPTIONS: dict[str, str] = {
     "eye_{S}_inner": "inner eye corner (medial canthus)",
     "eye_{S}_outer": "outer eye corner (lateral canthus)",
     "orbicularis_oculi_{S}": "skin at the outer orbital rim (crow's feet)",
-    "nose_bridge": "middle of the nose's back (dorsum)",
+    "nose_bridge": "the nose's back (dorsum) at the height of the eyes",
     "nose_tip": "nose tip (pronasale)",
     "nostril_{S}": "nostril opening, under the nose",
     "nasalis_{S}": "side of the nose (nasalis)",
@@ -80,9 +80,10 @@ def compute_landmarks(fld: HeadField, skin: Skin, ears: dict[str, Array]) -> dic
 
     # bilateral surface targets given for the left side (+x); mirrored for the right
     sided: dict[str, tuple[float, float, float]] = {
-        "brow_{S}_inner": (ex - 1.55, 1.75, 9.5),
-        "brow_{S}_mid": (ex, 2.05, 9.5),
-        "brow_{S}_outer": (ex + 1.75, 1.65, 8.0),
+        # the ends and middle of the painted brow hair (texture.py), as the iBUG-68 points 17-26 mark them
+        "brow_{S}_inner": (ex - 1.9, 1.9, 9.5),
+        "brow_{S}_mid": (ex + 0.05, 2.1, 9.5),
+        "brow_{S}_outer": (ex + 2.5, 1.45, 8.0),  # where the tail ends, 1.2 cm beyond the outer eye corner
         "frontalis_{S}": (ex, 5.2, 9.0),
         "corrugator_{S}": (ex - 1.9, 1.4, 9.5),
         "orbicularis_oculi_{S}": (ex + 2.0, -0.1, 7.5),
@@ -107,7 +108,7 @@ def compute_landmarks(fld: HeadField, skin: Skin, ears: dict[str, Array]) -> dic
         "glabella": (0.0, 1.5, 9.5),
         "nasion": (0.0, 0.6, 9.5),
         "procerus": (0.0, 0.0, 9.5),
-        "nose_bridge": (0.0, 0.5 * (0.55 + ty), 10.0),
+        "nose_bridge": (0.0, ey + 0.15, 10.0),  # at the eyes' height, as iBUG-68 point 27
         "nose_tip": (0.0, ty, tz + 1.0),
         "subnasale": an.subnasale,
         "upper_lip_center": (0.0, my + 0.45 * lf, mz),

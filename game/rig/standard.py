@@ -25,59 +25,53 @@ def at(name: str, dx: float = 0.0, dy: float = 0.0, dz: float = 0.0) -> Spec:
 # Right side only; lengths in cm (scaled). "width"/"height"/"depth"/"protrude" are lengths too.
 SIDED: list[Spec] = [
     {"name": "frontalis_inner_R", "type": "sheet", "fibres": 4,
-     "attachments": [at("forehead_center", -0.79, 1.98, 0.78), at("forehead_center", -5.51, 2.39, -0.51)],
-     "insertions": [at("brow_R_inner", -0.29, -0.11, 1.92), at("brow_R_inner", -3.08, 1.52, 0.48)],
-     "angle": 31.88, "falloff_start": 1.0, "falloff_end": 1.4, "strength": 0.14, "slide": True},
+     "attachments": [at("forehead_center", -0.79, 2.73, 0.84), at("forehead_center", -7.01, 3.85, 0.52)],
+     "insertions": [at("brow_R_inner", -0.4, 0.15, 2.16), at("brow_R_inner", -3.88, 1.88, 0.81)], "angle": 31.13,
+     "falloff_start": 1.0, "falloff_end": 1.4, "strength": 0.175, "slide": True},
     {"name": "frontalis_outer_R", "type": "sheet", "fibres": 4,
      "attachments": [at("forehead_center", -3.04, 2.98, -1.61), at("forehead_center", -7.92, 1.65, -3.6)],
      "insertions": [at("brow_R_mid", -0.64, 0.19, 1.32), at("brow_R_outer", 0.77, 0.33, 1.12)],
-     "angle": 34.01, "falloff_start": 1.0, "falloff_end": 1.25, "strength": 0.14, "slide": True},
+     "angle": 34.01, "falloff_start": 1.0, "falloff_end": 1.25, "strength": 0.154, "slide": True},
     {"name": "corrugator_R", "type": "linear", "attachment": at("glabella", 4.32, -6.8, 7.24),
-     "insertion": at("brow_R_mid", -3.07, 0.51, 7.73), "angle": 43.35, "strength": 0.11,
+     "insertion": at("brow_R_mid", -3.07, 0.51, 7.73), "angle": 43.35, "strength": 0.13,
      "slide": True},
     # orbital part: the arc below the eye mostly rises as it shortens (sideways 0.05), pushing the cheek up and
     # a little forward; 'smooth' so its rim leaves no crease on the cheek
-    {"name": "orbicularis_oculi_R", "type": "sphincter",
-     "center": at("eye_R_center", -1.93, 0.07, -0.25), "width": 8.9, "height": 22.09,
-     "depth": 4.46, "inner": 0.0, "strength": 0.45, "protrude": 0.35, "sector": [148.84, 335.51],
-     "sideways": 0.05, "profile": "smooth"},
-    {"name": "levator_nasi_R", "type": "linear",
-     "attachment": at("eye_R_inner", -0.03, 4.27, 3.17),
-     "insertion": at("nostril_R", -2.34, 0.46, -0.24), "angle": 29.39, "strength": 0.11,
-     "slide": True},
+    {"name": "orbicularis_oculi_R", "type": "sphincter", "center": at("eye_R_center", -2.06, -0.02, -0.05),
+     "width": 6.8, "height": 21.25, "depth": 5.05, "inner": 0.0, "strength": 0.374, "protrude": 0.34,
+     "sector": [149.15, 342.73], "sideways": 0.02, "profile": "smooth"},
+    {"name": "levator_nasi_R", "type": "linear", "attachment": at("eye_R_inner", -0.03, 5.77, 3.26),
+     "insertion": at("nostril_R", -3.01, 0.65, 1.07), "angle": 29.29, "strength": 0.12, "slide": True},
     # origin on the infraorbital margin below the eye, insertion in the upper lip lateral to the philtrum
-    {"name": "levator_labii_R", "type": "linear",
-     "attachment": at("eye_R_center", 0.0, -1.1, 1.3),
-     "insertion": at("upper_lip_center", -2.01, 0.37, -0.77), "angle": 24.5,
-     "falloff_start": 4.87, "falloff_end": 6.76, "strength": 0.11, "slide": True},
+    {"name": "levator_labii_R", "type": "linear", "attachment": at("eye_R_center", 0.0, -1.1, 1.3),
+     "insertion": at("upper_lip_center", -2.01, 0.37, -0.77), "angle": 24.5, "falloff_start": 4.87,
+     "falloff_end": 6.76, "strength": 0.132, "slide": True},
     {"name": "zygomatic_minor_R", "type": "linear",
      "attachment": at("cheekbone_R", 0.0, 0.0, -0.5), "insertion": at("upper_lip_center", -1.7, -0.3, -0.5),
      "angle": 25, "strength": 0.12, "slide": True},
     {"name": "zygomatic_major_R", "type": "linear",
      "attachment": at("zygomatic_origin_R", -1.86, 2.19, -3.25),
-     "insertion": at("lip_corner_R", -0.71, 0.49, -1.39), "angle": 26.1, "strength": 0.19},
+     "insertion": at("lip_corner_R", -0.71, 0.49, -1.39), "angle": 26.1, "strength": 0.181},
     {"name": "buccinator_R", "type": "linear",
      "attachment": at("lip_corner_R", -0.81, 2.04, -3.48),
-     "insertion": at("lip_corner_R", -0.04, -0.62, -0.18), "angle": 24.97, "strength": 0.19},
+     "insertion": at("lip_corner_R", -0.04, -0.62, -0.18), "angle": 24.97, "strength": 0.217},
     {"name": "risorius_R", "type": "linear",
      "attachment": at("lip_corner_R", -5.2, -1.39, -4.49),
-     "insertion": at("lip_corner_R", -0.3, -0.17, -0.86), "angle": 19.9, "strength": 0.14},
-    {"name": "depressor_anguli_R", "type": "linear",
-     "attachment": at("chin", -5.3, -2.17, -2.24),
-     "insertion": at("lip_corner_R", -0.59, -0.0, -0.25), "angle": 16.27, "strength": 0.07,
-     "slide": True},
+     "insertion": at("lip_corner_R", -0.3, -0.17, -0.86), "angle": 19.9, "strength": 0.148},
+    {"name": "depressor_anguli_R", "type": "linear", "attachment": at("chin", -5.14, -2.7, -3.23),
+     "insertion": at("lip_corner_R", -0.6, -0.38, -0.61), "angle": 16.45, "strength": 0.08, "slide": True},
     # origin on the mandible's lower border lateral to the symphysis, insertion in the lower lip
-    {"name": "depressor_labii_R", "type": "linear",
-     "attachment": at("chin", -1.79, -1.78, -2.47),
-     "insertion": at("lower_lip_center", -0.86, 0.07, -0.34), "angle": 23.85,
-     "falloff_start": 3.64, "falloff_end": 7.32, "strength": 0.16, "slide": True},
+    {"name": "depressor_labii_R", "type": "linear", "attachment": at("chin", -1.79, -1.78, -2.47),
+     "insertion": at("lower_lip_center", -0.86, 0.07, -0.34), "angle": 23.85, "falloff_start": 3.64,
+     "falloff_end": 7.32, "strength": 0.138, "slide": True},
     {"name": "lid_upper_R", "type": "eyelid", "center": "eye_R_center", "lid": "lid_R_upper",
      "closed_at": at("lid_R_lower", 0.0, 0.1, 0.0), "radius": "eye_radius",
-     "range": [-0.6, 1.0], "margin": 32.25, "hold": 10.91, "reach": 17.16, "shell": 1.39, "objects": "LIDS"},
+     "range": [-0.6, 1.0], "overshoot": 1.14, "margin": 45.45, "hold": 0.06, "reach": 24.52, "shell": 2.1,
+     "width": 2.6, "objects": "LIDS"},
     # the lower lid (and the skin below it, as the palpebral orbicularis tightens) turns up and toward the
     # medial canthus: the axis is tilted from 'right' toward 'up'
     {"name": "lid_lower_R", "type": "eyelid", "center": "eye_R_center", "lid": "lid_R_lower",
-     "closed_at": at("lid_R_upper", 0.0, -0.1, 0.0), "radius": "eye_radius", "overshoot": 1.2,
+     "closed_at": at("lid_R_upper", 0.0, -0.1, 0.0), "radius": "eye_radius", "overshoot": 0.5,
      "margin": 40.0, "hold": 0.15, "reach": 120.0, "shell": 2.26, "width": 2.36, "axis": [1.0, -0.441, -0.063],
      "objects": "LIDS"},
 ]
@@ -88,15 +82,21 @@ MIDLINE: list[Spec] = [
      "angle": 35, "strength": 0.12, "slide": True},
     # mentalis raises the chin boss and pushes the lower lip up and out; modelled as the lower half of an
     # ellipse around the mouth squeezed upward (no sideways squeeze), not as a Waters cone (see docs/fidelity.md)
-    {"name": "mentalis", "type": "sphincter", "center": "mouth_center", "width": 12.0, "height": 11.97,
-     "depth": 6.0, "inner": 0.0, "strength": 0.9, "protrude": 0.57, "sector": [180.0, 360.0], "sideways": 0.0,
+    {"name": "mentalis", "type": "sphincter", "center": "mouth_center", "width": 12.72, "height": 12.86,
+     "depth": 3.44, "inner": 0.0, "strength": 0.72, "protrude": 0.67, "sector": [179.04, 360.99], "sideways": 0.0,
      "profile": "smooth"},
-    {"name": "orbicularis_oris", "type": "sphincter", "center": "mouth_center",
-     "width": 6.6, "height": 4.6, "depth": 3.0, "inner": 0.55, "strength": 0.22, "protrude": 0.15},
-    {"name": "lips_pucker", "type": "sphincter", "center": "mouth_center", "width": 12.0, "height": 5.07,
-     "depth": 3.0, "inner": -0.0, "strength": 0.15, "protrude": 1.79},
-    {"name": "jaw", "type": "jaw", "pivot": "jaw_hinge", "mouth": "mouth_center", "angle": 25,
-     "blend": [-1.0, 6.0], "fade": [40.0, 75.0], "rigid": "JAW_RIGID"},
+    {"name": "orbicularis_oris", "type": "sphincter", "center": "mouth_center", "width": 8.31, "height": 2.3,
+     "depth": 2.29, "inner": 0.44, "strength": 0.23, "protrude": 0.33},
+    {"name": "lips_pucker", "type": "sphincter", "center": "mouth_center", "width": 18.31, "height": 5.49,
+     "depth": 4.73, "inner": 0.0, "strength": 0.15, "protrude": 0.83},
+    {"name": "jaw", "type": "jaw", "pivot": "jaw_hinge", "mouth": "mouth_center", "angle": 36,
+     "blend": [-1.0, 12.0], "fade": [30.0, 70.0]},
+    # the lower lip's share of the jaw turn that the jaw's plane weight leaves out where the lips touch, and the
+    # lower teeth, gums and tongue (engine/face/kinds/lip_part.py: told apart from the upper ones along the
+    # surface and by piece, which a plane cannot do); AU25 fires it alone (lips part), AU26/27 with the jaw
+    {"name": "lips_part", "type": "lip_part", "pivot": "jaw_hinge", "mouth": "mouth_center", "angle": 36,
+     "blend": [-1.0, 12.0], "fade": [30.0, 70.0], "upper": "upper_lip_center", "lower": "lower_lip_center",
+     "corner": "lip_corner_R", "soft": 0.2, "reach": 1.6, "rigid": "JAW_RIGID", "split": 6.5},
 ]
 
 GAZE: list[Spec] = [
@@ -142,7 +142,7 @@ def fmt(value: Any) -> str:
     raise TypeError(value)
 
 
-def _vector(values: list[float], scale: float, frame: np.ndarray | None) -> list[float]:
+def frame_vector(values: list[float], scale: float, frame: np.ndarray | None) -> list[float]:
     """A frame vector (x right, y up, z front) in the OBJ's axes, times ``scale``."""
     v = np.asarray(values, dtype=np.float64) * scale
     if frame is not None:
@@ -156,11 +156,11 @@ def scaled(spec: Spec, scale: float, groups: dict[str, list[str]], frame: np.nda
     out: Spec = {}
     for key, value in spec.items():
         if isinstance(value, dict) and "offset" in value:
-            value = {"at": value["at"], "offset": _vector(value["offset"], scale, frame)}
+            value = {"at": value["at"], "offset": frame_vector(value["offset"], scale, frame)}
         elif isinstance(value, list) and value and isinstance(value[0], dict):
-            value = [{"at": v["at"], "offset": _vector(v["offset"], scale, frame)} for v in value]
+            value = [{"at": v["at"], "offset": frame_vector(v["offset"], scale, frame)} for v in value]
         elif key == "axis":
-            value = _vector(value, 1.0, frame)
+            value = frame_vector(value, 1.0, frame)
         elif key in LENGTHS and not (spec["type"] == "sheet" and key.startswith("falloff")):
             value = value * scale  # (a sheet's falloff is a fraction of each fibre's length)
         elif isinstance(value, str) and value in groups:

@@ -1,6 +1,8 @@
 # ICT-FaceKit generic neutral mesh (MIT), read from ../shared/data; cm, +Y up, +Z front. Parts are its materials.
-# The muscles below are the standard rig (python -m game.rig.standard --scale 1 ...) tuned for
-# benchmarks/ict_fidelity.py against the kit's ARKit expression shapes.
+# The muscles below are exactly what the standard rig prints for this head (python -m game.rig.standard --scale 1
+# --lids M_Face,M_EyeLashes --eyes 'M_ScleraRight,M_IrisRight;M_ScleraLeft,M_IrisLeft'
+# --jaw-rigid M_Teeth,M_GumsTongue), tuned in game/rig/standard.py for benchmarks/ict_fidelity.py against the
+# kit's ARKit expression shapes at intensity 1.0; edit the tables there and regenerate, not this section.
 mesh:
   obj: ../../../shared/data/ict_facekit/generic_neutral_mesh.obj
   up: +y
@@ -71,22 +73,22 @@ muscles:
   - name: frontalis_inner_R
     type: sheet
     fibres: 4
-    attachments: [{at: forehead_center, offset: [-0.79, 1.98, 0.78]}, {at: forehead_center, offset: [-5.51, 2.39, -0.51]}]
-    insertions: [{at: brow_R_inner, offset: [-0.29, -0.11, 1.92]}, {at: brow_R_inner, offset: [-3.08, 1.52, 0.48]}]
-    angle: 31.88
+    attachments: [{at: forehead_center, offset: [-0.79, 2.73, 0.84]}, {at: forehead_center, offset: [-7.01, 3.85, 0.52]}]
+    insertions: [{at: brow_R_inner, offset: [-0.4, 0.15, 2.16]}, {at: brow_R_inner, offset: [-3.88, 1.88, 0.81]}]
+    angle: 31.13
     falloff_start: 1
     falloff_end: 1.4
-    strength: 0.14
+    strength: 0.175
     slide: true
   - name: frontalis_inner_L
     type: sheet
     fibres: 4
-    attachments: [{at: forehead_center, offset: [0.79, 1.98, 0.78]}, {at: forehead_center, offset: [5.51, 2.39, -0.51]}]
-    insertions: [{at: brow_L_inner, offset: [0.29, -0.11, 1.92]}, {at: brow_L_inner, offset: [3.08, 1.52, 0.48]}]
-    angle: 31.88
+    attachments: [{at: forehead_center, offset: [0.79, 2.73, 0.84]}, {at: forehead_center, offset: [7.01, 3.85, 0.52]}]
+    insertions: [{at: brow_L_inner, offset: [0.4, 0.15, 2.16]}, {at: brow_L_inner, offset: [3.88, 1.88, 0.81]}]
+    angle: 31.13
     falloff_start: 1
     falloff_end: 1.4
-    strength: 0.14
+    strength: 0.175
     slide: true
   - name: frontalis_outer_R
     type: sheet
@@ -96,7 +98,7 @@ muscles:
     angle: 34.01
     falloff_start: 1
     falloff_end: 1.25
-    strength: 0.14
+    strength: 0.154
     slide: true
   - name: frontalis_outer_L
     type: sheet
@@ -106,59 +108,59 @@ muscles:
     angle: 34.01
     falloff_start: 1
     falloff_end: 1.25
-    strength: 0.14
+    strength: 0.154
     slide: true
   - name: corrugator_R
     type: linear
     attachment: {at: glabella, offset: [4.32, -6.8, 7.24]}
     insertion: {at: brow_R_mid, offset: [-3.07, 0.51, 7.73]}
     angle: 43.35
-    strength: 0.11
+    strength: 0.13
     slide: true
   - name: corrugator_L
     type: linear
     attachment: {at: glabella, offset: [-4.32, -6.8, 7.24]}
     insertion: {at: brow_L_mid, offset: [3.07, 0.51, 7.73]}
     angle: 43.35
-    strength: 0.11
+    strength: 0.13
     slide: true
   - name: orbicularis_oculi_R
     type: sphincter
-    center: {at: eye_R_center, offset: [-1.93, 0.07, -0.25]}
-    width: 8.9
-    height: 22.09
-    depth: 4.46
+    center: {at: eye_R_center, offset: [-2.06, -0.02, -0.05]}
+    width: 6.8
+    height: 21.25
+    depth: 5.05
     inner: 0
-    strength: 0.45
-    protrude: 0.35
-    sector: [148.84, 335.51]
-    sideways: 0.05
+    strength: 0.374
+    protrude: 0.34
+    sector: [149.15, 342.73]
+    sideways: 0.02
     profile: smooth
   - name: orbicularis_oculi_L
     type: sphincter
-    center: {at: eye_L_center, offset: [1.93, 0.07, -0.25]}
-    width: 8.9
-    height: 22.09
-    depth: 4.46
+    center: {at: eye_L_center, offset: [2.06, -0.02, -0.05]}
+    width: 6.8
+    height: 21.25
+    depth: 5.05
     inner: 0
-    strength: 0.45
-    protrude: 0.35
-    sector: [-155.51, 31.16]
-    sideways: 0.05
+    strength: 0.374
+    protrude: 0.34
+    sector: [-162.73, 30.85]
+    sideways: 0.02
     profile: smooth
   - name: levator_nasi_R
     type: linear
-    attachment: {at: eye_R_inner, offset: [-0.03, 4.27, 3.17]}
-    insertion: {at: nostril_R, offset: [-2.34, 0.46, -0.24]}
-    angle: 29.39
-    strength: 0.11
+    attachment: {at: eye_R_inner, offset: [-0.03, 5.77, 3.26]}
+    insertion: {at: nostril_R, offset: [-3.01, 0.65, 1.07]}
+    angle: 29.29
+    strength: 0.12
     slide: true
   - name: levator_nasi_L
     type: linear
-    attachment: {at: eye_L_inner, offset: [0.03, 4.27, 3.17]}
-    insertion: {at: nostril_L, offset: [2.34, 0.46, -0.24]}
-    angle: 29.39
-    strength: 0.11
+    attachment: {at: eye_L_inner, offset: [0.03, 5.77, 3.26]}
+    insertion: {at: nostril_L, offset: [3.01, 0.65, 1.07]}
+    angle: 29.29
+    strength: 0.12
     slide: true
   - name: levator_labii_R
     type: linear
@@ -167,16 +169,16 @@ muscles:
     angle: 24.5
     falloff_start: 4.87
     falloff_end: 6.76
-    strength: 0.11
+    strength: 0.132
     slide: true
   - name: levator_labii_L
     type: linear
-    attachment: {at: eye_L_center, offset: [-0, -1.1, 1.3]}
+    attachment: {at: eye_L_center, offset: [0, -1.1, 1.3]}
     insertion: {at: upper_lip_center, offset: [2.01, 0.37, -0.77]}
     angle: 24.5
     falloff_start: 4.87
     falloff_end: 6.76
-    strength: 0.11
+    strength: 0.132
     slide: true
   - name: zygomatic_minor_R
     type: linear
@@ -187,7 +189,7 @@ muscles:
     slide: true
   - name: zygomatic_minor_L
     type: linear
-    attachment: {at: cheekbone_L, offset: [-0, 0, -0.5]}
+    attachment: {at: cheekbone_L, offset: [0, 0, -0.5]}
     insertion: {at: upper_lip_center, offset: [1.7, -0.3, -0.5]}
     angle: 25
     strength: 0.12
@@ -197,50 +199,50 @@ muscles:
     attachment: {at: zygomatic_origin_R, offset: [-1.86, 2.19, -3.25]}
     insertion: {at: lip_corner_R, offset: [-0.71, 0.49, -1.39]}
     angle: 26.1
-    strength: 0.19
+    strength: 0.181
   - name: zygomatic_major_L
     type: linear
     attachment: {at: zygomatic_origin_L, offset: [1.86, 2.19, -3.25]}
     insertion: {at: lip_corner_L, offset: [0.71, 0.49, -1.39]}
     angle: 26.1
-    strength: 0.19
+    strength: 0.181
   - name: buccinator_R
     type: linear
     attachment: {at: lip_corner_R, offset: [-0.81, 2.04, -3.48]}
     insertion: {at: lip_corner_R, offset: [-0.04, -0.62, -0.18]}
     angle: 24.97
-    strength: 0.19
+    strength: 0.217
   - name: buccinator_L
     type: linear
     attachment: {at: lip_corner_L, offset: [0.81, 2.04, -3.48]}
     insertion: {at: lip_corner_L, offset: [0.04, -0.62, -0.18]}
     angle: 24.97
-    strength: 0.19
+    strength: 0.217
   - name: risorius_R
     type: linear
     attachment: {at: lip_corner_R, offset: [-5.2, -1.39, -4.49]}
     insertion: {at: lip_corner_R, offset: [-0.3, -0.17, -0.86]}
     angle: 19.9
-    strength: 0.14
+    strength: 0.148
   - name: risorius_L
     type: linear
     attachment: {at: lip_corner_L, offset: [5.2, -1.39, -4.49]}
     insertion: {at: lip_corner_L, offset: [0.3, -0.17, -0.86]}
     angle: 19.9
-    strength: 0.14
+    strength: 0.148
   - name: depressor_anguli_R
     type: linear
-    attachment: {at: chin, offset: [-5.3, -2.17, -2.24]}
-    insertion: {at: lip_corner_R, offset: [-0.59, -0, -0.25]}
-    angle: 16.27
-    strength: 0.07
+    attachment: {at: chin, offset: [-5.14, -2.7, -3.23]}
+    insertion: {at: lip_corner_R, offset: [-0.6, -0.38, -0.61]}
+    angle: 16.45
+    strength: 0.08
     slide: true
   - name: depressor_anguli_L
     type: linear
-    attachment: {at: chin, offset: [5.3, -2.17, -2.24]}
-    insertion: {at: lip_corner_L, offset: [0.59, -0, -0.25]}
-    angle: 16.27
-    strength: 0.07
+    attachment: {at: chin, offset: [5.14, -2.7, -3.23]}
+    insertion: {at: lip_corner_L, offset: [0.6, -0.38, -0.61]}
+    angle: 16.45
+    strength: 0.08
     slide: true
   - name: depressor_labii_R
     type: linear
@@ -249,7 +251,7 @@ muscles:
     angle: 23.85
     falloff_start: 3.64
     falloff_end: 7.32
-    strength: 0.16
+    strength: 0.138
     slide: true
   - name: depressor_labii_L
     type: linear
@@ -258,7 +260,7 @@ muscles:
     angle: 23.85
     falloff_start: 3.64
     falloff_end: 7.32
-    strength: 0.16
+    strength: 0.138
     slide: true
   - name: lid_upper_R
     type: eyelid
@@ -267,22 +269,26 @@ muscles:
     closed_at: {at: lid_R_lower, offset: [0, 0.1, 0]}
     radius: eye_radius
     range: [-0.6, 1]
-    margin: 32.25
-    hold: 10.91
-    reach: 17.16
-    shell: 1.39
+    overshoot: 1.14
+    margin: 45.45
+    hold: 0.06
+    reach: 24.52
+    shell: 2.1
+    width: 2.6
     objects: [M_Face, M_EyeLashes]
   - name: lid_upper_L
     type: eyelid
     center: eye_L_center
     lid: lid_L_upper
-    closed_at: {at: lid_L_lower, offset: [-0, 0.1, 0]}
+    closed_at: {at: lid_L_lower, offset: [0, 0.1, 0]}
     radius: eye_radius
     range: [-0.6, 1]
-    margin: 32.25
-    hold: 10.91
-    reach: 17.16
-    shell: 1.39
+    overshoot: 1.14
+    margin: 45.45
+    hold: 0.06
+    reach: 24.52
+    shell: 2.1
+    width: 2.6
     objects: [M_Face, M_EyeLashes]
   - name: lid_lower_R
     type: eyelid
@@ -290,7 +296,7 @@ muscles:
     lid: lid_R_lower
     closed_at: {at: lid_R_upper, offset: [0, -0.1, 0]}
     radius: eye_radius
-    overshoot: 1.2
+    overshoot: 0.5
     margin: 40
     hold: 0.15
     reach: 120
@@ -302,9 +308,9 @@ muscles:
     type: eyelid
     center: eye_L_center
     lid: lid_L_lower
-    closed_at: {at: lid_L_upper, offset: [-0, -0.1, 0]}
+    closed_at: {at: lid_L_upper, offset: [0, -0.1, 0]}
     radius: eye_radius
-    overshoot: 1.2
+    overshoot: 0.5
     margin: 40
     hold: 0.15
     reach: 120
@@ -322,41 +328,54 @@ muscles:
   - name: mentalis
     type: sphincter
     center: mouth_center
-    width: 12
-    height: 11.97
-    depth: 6
+    width: 12.72
+    height: 12.86
+    depth: 3.44
     inner: 0
-    strength: 0.9
-    protrude: 0.57
-    sector: [180, 360]
+    strength: 0.72
+    protrude: 0.67
+    sector: [179.04, 360.99]
     sideways: 0
     profile: smooth
   - name: orbicularis_oris
     type: sphincter
     center: mouth_center
-    width: 6.6
-    height: 4.6
-    depth: 3
-    inner: 0.55
-    strength: 0.22
-    protrude: 0.15
+    width: 8.31
+    height: 2.3
+    depth: 2.29
+    inner: 0.44
+    strength: 0.23
+    protrude: 0.33
   - name: lips_pucker
     type: sphincter
     center: mouth_center
-    width: 12
-    height: 5.07
-    depth: 3
-    inner: -0
+    width: 18.31
+    height: 5.49
+    depth: 4.73
+    inner: 0
     strength: 0.15
-    protrude: 1.79
+    protrude: 0.83
   - name: jaw
     type: jaw
     pivot: jaw_hinge
     mouth: mouth_center
-    angle: 25
-    blend: [-1, 6]
-    fade: [40, 75]
+    angle: 36
+    blend: [-1, 12]
+    fade: [30, 70]
+  - name: lips_part
+    type: lip_part
+    pivot: jaw_hinge
+    mouth: mouth_center
+    angle: 36
+    blend: [-1, 12]
+    fade: [30, 70]
+    upper: upper_lip_center
+    lower: lower_lip_center
+    corner: lip_corner_R
+    soft: 0.2
+    reach: 1.6
     rigid: [M_Teeth, M_GumsTongue]
+    split: 6.5
   - name: gaze_yaw_R
     type: gaze
     objects: [M_ScleraRight, M_IrisRight]
@@ -381,5 +400,5 @@ muscles:
     objects: [M_ScleraLeft, M_IrisLeft]
     center: eye_L_center
     angle: 25
-    axis: [-1, -0, -0]
+    axis: [-1, 0, 0]
     range: [-1, 1]

@@ -1,0 +1,454 @@
+"""Finding the landmarks of a new head: the generated default head is the template (it knows its landmarks), its
+front view is registered onto the new head's (``register``), and every landmark is carried across — points on
+the skin land on the new head's skin, inner points (eye centres, the jaw hinge) keep their depth below it. Eye
+corners and eye centres are then refined on the new head itself where it has eyeball objects."""
+
+from __future__ import annotations
+
+import warnings
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from engine.core.yamlio import load_yaml
+from engine.geometry.mesh import MeshData, build_mesh, frame_matrix
+from engine.geometry.objfile import ObjData, read_obj
+from game import ROOT
+from game.rig.heightmap import HeightMap, render
+from game.rig.register import demons, relief
+
+Array = np.ndarray
+TEMPLATE_OBJ = ROOT / "data" / "head" / "head.obj"
+TEMPLATE_LANDMARKS = ROOT / "data" / "head" / "landmarks.yaml"
+# The front view compared, in template centimetres around the nose tip (x right, y up): brows to chin.
+BOX_X, BOX_Y = (-8.0, 8.0), (-10.5, 8.0)
+STEP = 0.1  # cm per pixel
+RELIEF_SIGMA = 1.0  # cm: features smaller than this are kept, the skull's curvature goes
+SURFACE = 0.3  # cm: template landmarks closer than this to the frontmost surface are on the skin
+OPEN_CREASE = 0.3  # cm: how deep an open slit (a hole in the skin) counts as a crease
+
+Progress = Callable[[str], None]
+
+
+@dataclass
+class Head:
+    """A mesh in the scene frame (x the viewer's right, y up, z front), with each triangle's part."""
+
+    obj: ObjData
+    mesh: MeshData
+    frame: Array  # rows right, up, front in OBJ coordinates
+    coords: Array  # (P, 3) frame coordinates of the OBJ's v lines
+    triangle_part: Array  # (F,) index into ``parts``
+    parts: list[str]
+
+    def turned(self, up: str, front: str) -> Head:
+        """The same mesh seen with other axes."""
+        frame = frame_matrix(up, front)
+        return Head(self.obj, self.mesh, frame, self.mesh.rest @ frame.T, self.triangle_part, self.parts)
+
+
+def load_head(path: Path | str | ObjData, up: str = "+y", front: str = "+z") -> Head:
+    obj = path if isinstance(path, ObjData) else read_obj(path)
+    parts = [name for name, part in obj.parts.items() if part.materials]
+    mesh = build_mesh(obj, parts, "+y", "+z")
+    groups = sorted(mesh.groups, key=lambda g: g.first)  # triangles are stored group after group
+    triangle_part = np.concatenate([np.full(g.count // 3, parts.index(g.part), dtype=np.int64) for g in groups])
+    frame = frame_matrix(up, front)
+    return Head(obj, mesh, frame, mesh.rest @ frame.T, triangle_part, parts)
+
+
+def nose_tip(head: Head) -> Array:
+    """The frontmost point near the symmetry plane: in profile, the nose stands out in front of everything."""
+    used = np.unique(head.mesh.triangles)
+    pts = head.coords[used]
+    lo, hi = pts.min(axis=0), pts.max(axis=0)
+    middle = 0.5 * (lo[0] + hi[0])
+    near = pts[np.abs(pts[:, 0] - middle) <= 0.04 * (hi[0] - lo[0])]
+    if len(near) == 0:  # a mesh with nothing near its middle plane
+        near = pts
+    return near[np.argmax(near[:, 2])]
+
+
+def front_view(head: Head, origin: Array, scale: float, step: float = STEP) -> HeightMap:
+    """The head's height map in template centimetres: frame coordinates minus ``origin``, divided by ``scale``."""
+    coords = (head.coords - origin) / scale
+    width = int(round((BOX_X[1] - BOX_X[0]) / step)) + 1
+    height = int(round((BOX_Y[1] - BOX_Y[0]) / step)) + 1
+    return render(coords, head.mesh.triangles, BOX_X[0], BOX_Y[1], step, width, height)
+
+
+def sagittal_profile(head: Head, origin: Array, extent: float) -> tuple[Array, Array]:
+    """(y, z) of the frontmost surface along the midline, relative to ``origin``, over ±``extent`` in y."""
+    coords = head.coords - origin
+    step = extent / 200.0
+    hm = render(coords, head.mesh.triangles, -3 * step, extent, step, 7, 401)
+    with warnings.catch_warnings():  # rows above the head or below the neck are empty: NaN, on purpose
+        warnings.simplefilter("ignore", RuntimeWarning)
+        z = np.nanmedian(hm.depth, axis=1)
+    y = extent - np.arange(401) * step
+    return y[::-1], z[::-1]
+
+
+@dataclass
+class Template:
+    head: Head
+    landmarks: dict[str, Array | float]  # frame coordinates (cm) relative to the nose tip; eye_radius a float
+    view: HeightMap
+    relief: Array
+    profile: tuple[Array, Array]
+
+
+def load_template() -> Template:
+    head = load_head(TEMPLATE_OBJ, "+y", "+z")
+    tip = nose_tip(head)
+    marks: dict[str, Array | float] = {}
+    for name, value in load_yaml(TEMPLATE_LANDMARKS).items():
+        marks[name] = float(value) if not isinstance(value, list) else np.asarray(value, float) @ head.frame.T - tip
+    view = front_view(head, tip, 1.0)
+    y, z = sagittal_profile(head, tip, 12.0)
+    return Template(head, marks, view, relief(view.depth, RELIEF_SIGMA / STEP), (y, z))
+
+
+@dataclass
+class Located:
+    landmarks: dict[str, Array | float]  # OBJ coordinates (and eye_radius in OBJ units)
+    scale: float  # OBJ units per template centimetre
+    origin: Array  # the nose tip, frame coordinates
+    view: HeightMap  # the head's front view in template centimetres
+    displacement: Array  # (2, H, W) template pixel -> head pixel
+    fit: float  # correlation of the template's relief with the head's, registered: a face scores > 0.6
+
+
+def locate(head: Head, template: Template, scale: float, progress: Progress = lambda _: None) -> Located:
+    """Every template landmark on ``head`` (turned so that its face looks along +z), ``scale`` OBJ units per
+    template centimetre (from ``orient.profile_fit``)."""
+    tip = nose_tip(head)
+    scale = refine_scale(head, template, tip, scale)
+    progress(f"scale {scale:.4g} OBJ units per cm of the template (profile, then front view)")
+    view = front_view(head, tip, scale)
+    moving = relief(view.depth, RELIEF_SIGMA / STEP)
+    weight = (~np.isnan(view.depth) & ~np.isnan(template.view.depth)).astype(np.float64)
+    u = demons(template.relief, moving, weight)
+    progress("front views registered")
+    fit = registration_fit(template, moving, u)
+    marks: dict[str, Array | float] = {}
+    frame = head.frame
+    for name, value in template.landmarks.items():
+        if isinstance(value, float):
+            marks[name] = value * scale
+            continue
+        rel = transfer(value, template, view, u)
+        marks[name] = (tip + rel * scale) @ frame
+    located = Located(marks, scale, tip, view, u, fit)
+    hole, skin_view = openings(head, located, skin_parts(head, view))
+    for side in ("R", "L"):
+        if refine_eye(head, located, side, hole, skin_view):
+            progress(f"eye {side}: corners and lids from the eye opening")
+    if refine_mouth(head, located, hole, skin_view):
+        progress("mouth: corners from the lip line")
+    texture = front_texture(head, view)
+    if texture is not None:
+        sides = refine_brows(head, located, texture)
+        if sides:
+            progress(f"brows {'/'.join(sides)}: ends from the texture")
+    return located
+
+
+def refine_scale(head: Head, template: Template, tip: Array, scale: float) -> float:
+    """The profile's scale corrected by the front view: the factor (±35 %) whose relief correlates best with the
+    template's, on coarse views (a chin or a forehead can fool the profile; the eyes and mouth cannot)."""
+    coarse = 4
+    small = template.relief[::coarse, ::coarse]
+    face = ~np.isnan(template.view.depth[::coarse, ::coarse])
+    best = (-2.0, scale)
+    for factor in np.exp(np.linspace(-0.3, 0.3, 13)):
+        view = front_view(head, tip, scale * factor, STEP * coarse)
+        rel = relief(view.depth, RELIEF_SIGMA / (STEP * coarse))
+        rel = rel[: small.shape[0], : small.shape[1]]
+        if rel.shape != small.shape or rel[face].std() == 0.0:
+            continue
+        corr = float(np.corrcoef(rel[face], small[face])[0, 1])
+        if corr > best[0]:
+            best = (corr, scale * factor)
+    return best[1]
+
+
+def registration_fit(template: Template, moving: Array, u: Array) -> float:
+    from scipy import ndimage
+
+    rows, cols = np.mgrid[0:moving.shape[0], 0:moving.shape[1]].astype(np.float64)
+    warped = ndimage.map_coordinates(moving, [rows + u[0], cols + u[1]], order=1, mode="nearest")
+    face = ~np.isnan(template.view.depth)
+    if warped[face].std() == 0.0:
+        return 0.0
+    return float(np.corrcoef(warped[face], template.relief[face])[0, 1])
+
+
+def transfer(point: Array, template: Template, view: HeightMap, u: Array) -> Array:
+    """A template landmark (cm, relative to the nose tip) on the head (template cm, relative to its nose tip)."""
+    from scipy import ndimage
+
+    col, row = template.view.pixel(point[:2])[0]
+    du = [ndimage.map_coordinates(u[k], [[row], [col]], order=1, mode="nearest")[0] for k in (0, 1)]
+    xy = view.xy(np.array([row + du[0]]), np.array([col + du[1]]))[0]
+    surface_template = template.view.sample(point[None, :2])[0]
+    surface_head = view.sample(xy[None])[0]
+    below = surface_template - point[2] if np.isfinite(surface_template) else 0.0
+    if not np.isfinite(surface_head):
+        surface_head = point[2] + below
+    z = surface_head - below if below > SURFACE else surface_head
+    return np.array([xy[0], xy[1], z])
+
+
+def eye_parts(head: Head, center: Array, scale: float) -> list[str]:
+    """Parts that are an eyeball near ``center`` (frame coordinates): compact, about the template eye's size,
+    centred within a centimetre of it."""
+    out = []
+    for name in head.parts:
+        index = head.mesh.part_positions[name]
+        if len(index) < 8:
+            continue
+        pts = head.coords[index]
+        lo, hi = pts.min(axis=0), pts.max(axis=0)
+        size = float(np.max(hi - lo)) / scale
+        if 1.2 < size < 3.6 and np.linalg.norm(0.5 * (lo + hi) - center) / scale < 1.0:
+            out.append(name)
+    return out
+
+
+def skin_parts(head: Head, view: HeightMap) -> list[str]:
+    """The parts that make the face's surface: each shows in at least a tenth of the front view."""
+    shown = view.triangle[view.triangle >= 0]
+    counts = np.bincount(head.triangle_part[shown], minlength=len(head.parts))
+    return [name for name, n in zip(head.parts, counts, strict=True) if n >= 0.1 * max(len(shown), 1)]
+
+
+def openings(head: Head, located: Located, skin: list[str]) -> tuple[Array, HeightMap]:
+    """Where the skin parts alone leave a hole in the front view (an open eye or mouth): a boolean image, and
+    the skin-only view it was found on."""
+    from scipy import ndimage
+
+    ids = [head.parts.index(p) for p in skin]
+    triangles = head.mesh.triangles[np.isin(head.triangle_part, ids)]
+    coords = (head.coords - located.origin) / located.scale
+    view = located.view
+    skin_view = render(coords, triangles, view.x0, view.y0, view.step, view.depth.shape[1], view.depth.shape[0])
+    depth = skin_view.depth
+    around = ndimage.grey_dilation(np.nan_to_num(depth, nan=-1e9), size=int(round(1.2 / view.step)))
+    hole = np.isnan(depth) | (depth < around - 0.8)  # through the hole: far behind the rim around it
+    return hole, skin_view
+
+
+def refine_eye(head: Head, located: Located, side: str, hole: Array, skin_view: HeightMap) -> bool:
+    """Corners and lid margins from the eye opening in the skin, eye centre and radius from an eyeball object,
+    where the head has them. Returns whether the opening was found."""
+    from scipy import ndimage
+
+    frame = head.frame
+    marks = located.landmarks
+    view = located.view
+    center = (np.asarray(marks[f"eye_{side}_center"]) @ frame.T - located.origin) / located.scale
+    balls = eye_parts(head, center * located.scale + located.origin, located.scale)
+    if balls:
+        pts = head.coords[head.mesh.positions_of(balls)]
+        lo, hi = pts.min(axis=0), pts.max(axis=0)
+        marks[f"eye_{side}_center"] = 0.5 * (lo + hi) @ frame
+        marks["eye_radius"] = 0.5 * float(np.median(hi - lo))
+        center = (0.5 * (lo + hi) - located.origin) / located.scale
+    labels, count = ndimage.label(hole)
+    if count == 0:
+        return False
+    c, r = view.pixel(center[:2])[0]
+    rows, cols = np.nonzero(labels)
+    near = np.hypot(rows - r, cols - c) < 1.2 / view.step  # an opening within 1.2 cm of the eye centre
+    if not near.any():
+        return False
+    label = np.bincount(labels[rows[near], cols[near]]).argmax()
+    rows, cols = np.nonzero(labels == label)
+    xy = view.xy(rows, cols)
+    if np.ptp(xy[:, 0]) > 5.0 or np.ptp(xy[:, 0]) < 1.0:  # not an eye-sized opening
+        return False
+    inner_sign = 1.0 if side == "R" else -1.0  # the inner corner is toward the midline (x = 0)
+    outer = xy[np.argmin(inner_sign * xy[:, 0])]
+    inner = xy[np.argmax(inner_sign * xy[:, 0])]
+    middle = np.abs(xy[:, 0] - center[0]) < 2 * view.step
+    column = xy[middle] if middle.any() else xy
+    top, bottom = column[np.argmax(column[:, 1])], column[np.argmin(column[:, 1])]
+    edge = view.step
+
+    def on_skin(point: Array) -> Array:
+        # the lid margin or corner: the skin just beyond the opening's edge
+        z = skin_view.sample(point[None])[0]
+        if not np.isfinite(z):
+            z = view.sample(point[None])[0]
+        return (located.origin + np.array([point[0], point[1], z]) * located.scale) @ frame
+
+    marks[f"eye_{side}_outer"] = on_skin(outer + [-inner_sign * edge, 0.0])
+    marks[f"eye_{side}_inner"] = on_skin(inner + [inner_sign * edge, 0.0])
+    marks[f"lid_{side}_upper"] = on_skin(top + [0.0, edge])
+    marks[f"lid_{side}_lower"] = on_skin(bottom - [0.0, edge])
+    return True
+
+
+def refine_mouth(head: Head, located: Located, hole: Array, skin_view: HeightMap) -> bool:
+    """Lip corners and mouth centre from the mouth slit found on the head: the horizontal crease (or opening)
+    between the lips, followed out from the middle until it fades. Returns whether a slit was found."""
+    from scipy import ndimage
+
+    frame = head.frame
+    marks = located.landmarks
+    view = located.view
+
+    def xy_of(name: str) -> Array:
+        return ((np.asarray(marks[name]) @ frame.T - located.origin) / located.scale)[:2]
+
+    right, left = xy_of("lip_corner_R"), xy_of("lip_corner_L")
+    middle = 0.5 * (xy_of("upper_lip_center") + xy_of("lower_lip_center"))
+    depth = ndimage.gaussian_filter(filled_depth(skin_view.depth), 0.5)
+    k = max(int(round(0.25 / view.step)), 1)
+    crease = 0.5 * (np.roll(depth, k, axis=0) + np.roll(depth, -k, axis=0)) - depth
+    crease = np.minimum(crease, OPEN_CREASE)  # a deep slit and an open one count alike
+    crease[hole] = OPEN_CREASE
+    half = 0.5 * (left[0] - right[0])
+    cols = np.arange(int(view.pixel([[middle[0] - 1.6 * half, 0.0]])[0, 0]),
+                     int(view.pixel([[middle[0] + 1.6 * half, 0.0]])[0, 0]) + 1)
+    cols = cols[(cols >= 0) & (cols < depth.shape[1])]
+    if len(cols) < 10:
+        return False
+    x = view.x0 + cols * view.step
+    line_y = np.interp(x, [right[0], middle[0], left[0]], [right[1], middle[1], left[1]])
+    band = int(round(0.6 / view.step))
+    rows0 = ((view.y0 - line_y) / view.step).round().astype(int)
+    strength = np.zeros(len(cols))
+    best = np.zeros(len(cols), dtype=int)
+    for i, (c, r0) in enumerate(zip(cols, rows0, strict=True)):
+        rows = np.arange(max(r0 - band, 0), min(r0 + band + 1, depth.shape[0]))
+        if len(rows) == 0:
+            continue
+        j = int(np.argmax(crease[rows, c]))
+        strength[i], best[i] = crease[rows[j], c], rows[j]
+    centre = np.abs(x - middle[0]) < 0.8 * half
+    if not centre.any() or np.median(strength[centre]) <= 0.02:
+        return False
+    threshold = 0.3 * float(np.median(strength[centre]))
+    mid = int(np.argmin(np.abs(x - middle[0])))
+
+    def end(direction: int) -> int:
+        i, gap = mid, 0
+        while 0 <= i + direction < len(cols) and gap * view.step <= 0.3:
+            i += direction
+            gap = gap + 1 if strength[i] < threshold else 0
+        return i - direction * gap
+
+    ends = (end(-1), end(1))
+    width = (ends[1] - ends[0]) * view.step
+    if not 0.5 * (left[0] - right[0]) < width < 2.0 * (left[0] - right[0]):
+        return False
+
+    def on_skin(i: int) -> Array:
+        # on the lip line: the lips' surface just above and below the slit (an open slit has no skin itself)
+        point = np.array([x[i], view.y0 - best[i] * view.step])
+        lips = skin_view.sample(np.array([point + [0.0, 0.2], point - [0.0, 0.2]]))
+        z = float(np.nanmean(lips)) if np.isfinite(lips).any() else view.sample(point[None])[0]
+        return (located.origin + np.array([point[0], point[1], z]) * located.scale) @ frame
+
+    marks["lip_corner_R"], marks["lip_corner_L"] = on_skin(ends[0]), on_skin(ends[1])
+    marks["mouth_center"] = on_skin(mid)
+    return True
+
+
+def filled_depth(depth: Array) -> Array:
+    from game.rig.register import filled
+
+    return filled(depth)
+
+
+def front_texture(head: Head, view: HeightMap) -> Array | None:
+    """Luminance of the diffuse texture each pixel of the front view shows (NaN where untextured), or None
+    when the head has no texture at all."""
+    from PIL import Image
+
+    shown = view.triangle >= 0
+    corners = head.mesh.indices.reshape(-1, 3)
+    groups = sorted(head.mesh.groups, key=lambda g: g.first)
+    out = np.full(view.depth.shape, np.nan)
+    found = False
+    for g in groups:
+        path = g.material.diffuse_map
+        if path is None:
+            continue
+        try:
+            image = np.asarray(Image.open(path).convert("L"), dtype=np.float64) / 255.0
+        except OSError:
+            continue
+        first, last = g.first // 3, (g.first + g.count) // 3
+        mask = shown & (view.triangle >= first) & (view.triangle < last)
+        if not mask.any():
+            continue
+        found = True
+        tri = view.triangle[mask]
+        l1, l2 = view.bary[mask, 0], view.bary[mask, 1]
+        uv = head.mesh.vertex_uv[corners[tri]].astype(np.float64)  # (n, 3, 2)
+        u = (1 - l1 - l2) * uv[:, 0, 0] + l1 * uv[:, 1, 0] + l2 * uv[:, 2, 0]
+        v = (1 - l1 - l2) * uv[:, 0, 1] + l1 * uv[:, 1, 1] + l2 * uv[:, 2, 1]
+        h, w = image.shape
+        col = np.clip(((u % 1.0) * w).astype(int), 0, w - 1)
+        row = np.clip(((1.0 - v % 1.0) * h).astype(int), 0, h - 1)
+        out[mask] = image[row, col]
+    return out if found else None
+
+
+def refine_brows(head: Head, located: Located, texture: Array) -> list[str]:
+    """Brow ends and middles from the dark band of brow hair the texture shows above each eye. Returns the
+    sides refined."""
+    from scipy import ndimage
+
+    frame = head.frame
+    marks = located.landmarks
+    view = located.view
+
+    def rel(name: str) -> Array:
+        return (np.asarray(marks[name]) @ frame.T - located.origin) / located.scale
+
+    forehead = view.sample(rel("forehead_center")[None, :2], np.nan_to_num(texture, nan=0.0))[0]
+    skin_tone = float(np.nanmedian(texture[np.isfinite(texture)])) if np.isfinite(forehead) else 0.0
+    if skin_tone <= 0.05:
+        return []
+    dark = ndimage.gaussian_filter(np.nan_to_num((skin_tone - texture) / skin_tone, nan=0.0), 1.5)
+    done = []
+    for side, toward_middle in (("R", 1.0), ("L", -1.0)):
+        inner, outer, lid = rel(f"eye_{side}_inner"), rel(f"eye_{side}_outer"), rel(f"lid_{side}_upper")
+        xs = np.arange(min(inner[0] + toward_middle * 0.8, outer[0] - toward_middle * 1.8),
+                       max(inner[0] + toward_middle * 0.8, outer[0] - toward_middle * 1.8), view.step)
+        ys = lid[1] + np.arange(0.5, 3.5, view.step)
+        cols = view.pixel(np.column_stack([xs, np.zeros_like(xs)]))[:, 0].round().astype(int)
+        rows = view.pixel(np.column_stack([np.zeros_like(ys), ys]))[:, 1].round().astype(int)
+        ok_c = (cols >= 0) & (cols < dark.shape[1])
+        ok_r = (rows >= 0) & (rows < dark.shape[0])
+        if ok_c.sum() < 10 or ok_r.sum() < 10:
+            continue
+        xs, cols, ys, rows = xs[ok_c], cols[ok_c], ys[ok_r], rows[ok_r]
+        patch = dark[np.ix_(rows, cols)]
+        strength = patch.max(axis=0)
+        centre_y = ys[patch.argmax(axis=0)]
+        peak = float(strength.max())
+        if peak < 0.12:  # no brow hair drawn (or too faint to trust)
+            continue
+        brow = strength > 0.4 * peak
+        labels, count = ndimage.label(brow)
+        if count == 0:
+            continue
+        sizes = np.bincount(labels)[1:]
+        run = np.nonzero(labels == 1 + int(np.argmax(sizes)))[0]
+        if (xs[run[-1]] - xs[run[0]]) < 2.0:  # a brow is 4-6 cm long
+            continue
+        ends = (run[0], run[-1]) if toward_middle < 0 else (run[-1], run[0])  # (inner, outer)
+
+        for name, i in (("inner", ends[0]), ("outer", ends[1]), ("mid", run[len(run) // 2])):
+            xy = np.array([xs[i], centre_y[i]])
+            z = view.sample(xy[None])[0]
+            marks[f"brow_{side}_{name}"] = (located.origin + np.array([xy[0], xy[1], z]) * located.scale) @ frame
+        done.append(side)
+    return done
