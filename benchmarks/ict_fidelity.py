@@ -178,15 +178,15 @@ EXTRA = """
 
 The ratio goal is met everywhere: strengths in game/rig/standard.py (and the AU weights in data/facs.yaml where an
 AU mixes muscles) are set so that intensity 1.0 moves as far as the artist's shape. The cosine goal is a matter of
-shape, and seven AUs (both sides each) stay below it:
+shape, and seven AUs (13 rows) stay below it:
 
 - `AU1` (≈0.80): browInnerUp lifts the whole inner forehead and slightly the scalp behind it, a broad sculpted
   field; the frontalis sheet's fibres move skin along cones from the brow, and no placement found by bounded
   searches (±3 cm around the current one) gets past 0.81; even the best non-negative mix of every muscle of the
   rig reaches only 0.83.
 - `AU6` (≈0.76): cheekSquint lifts the cheek to the jaw line and lowers the brow a little; the orbital
-  orbicularis is a sphincter sector, and with the lids it reaches 0.76 (the best mix of it, the lids, levator labii and zygomatic major:
-  0.81).
+  orbicularis is a sphincter sector, and with the lids it reaches 0.76 (the best mix of it, the lids, levator
+  labii and zygomatic major: 0.81).
 - `AU9` (≈0.82), `AU10` (≈0.81): the sneer and the upper-lip raise fold the nasolabial region in a way one Waters
   cone (plus levator_nasi at 0.3 for AU10) does not reproduce; the best mixes (levator labii, corrugator and
   orbicularis oculi added to AU9, zygomatic major to AU10) reach 0.84 and 0.83, still short.
@@ -201,8 +201,12 @@ shape, and seven AUs (both sides each) stay below it:
 - The eyelid muscles include the lash object (`M_EyeLashes`), and the upper lid's weights reach far enough
   (`shell` 2.1 radii, `margin` 45°, `width` 2.6 cm) for the whole upper lash row to turn with the lid: the lashes
   carry most of eyeBlink's motion, which is why blink was at 0.47 before. The lids rotate about the eyeball
-  centre, so they close (AU43/45: the upper margin is carried 14 % past a point just above the lower lid's) without entering the
-  eyeball. `AU5` is `lid_upper` at −0.27: the same wide lid weights open it as far as eyeWide.
+  centre, so they close (AU43/45: the upper margin is carried 14 % past a point just above the lower lid's)
+  without entering the eyeball where the weight is 1. Where it is partial (the lid's inner surface just before
+  the margin) a weighted rotation moves along the chord and cuts inward a little: at AU43/45 about 30 inner-lid
+  vertices per eye end up to 0.7 mm inside the eyeball, under the closed lid (the earlier placement: 9, 0.6 mm);
+  avoiding it fully would take an eyelid kind that keeps the radius. `AU5` is `lid_upper` at −0.27: the same wide
+  lid weights open it as far as eyeWide.
 - Lips part: `lips_part` (kind `lip_part`, engine/face/kinds/lip_part.py) turns the lower lip about the jaw
   hinge with the weight the jaw's plane weight leaves out where the lips touch, found by distance along the
   surface from a point on each lip, and moves the lower teeth, gums and tongue rigidly (a plane through the hinge

@@ -22,9 +22,10 @@ import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
 SHARED = ROOT.parent / "shared" / "data"
+SCENES = ROOT / "tests" / "scenes"
 HEADS = {
-    "ICT-FaceKit": (SHARED / "ict_facekit" / "generic_neutral_mesh.obj", ROOT / "tests" / "scenes" / "ict_landmarks.yaml"),
-    "MakeHuman": (SHARED / "makehuman_head" / "makehuman_head.obj", ROOT / "tests" / "scenes" / "makehuman_landmarks.yaml"),
+    "ICT-FaceKit": (SHARED / "ict_facekit" / "generic_neutral_mesh.obj", SCENES / "ict_landmarks.yaml"),
+    "MakeHuman": (SHARED / "makehuman_head" / "makehuman_head.obj", SCENES / "makehuman_landmarks.yaml"),
     "Lee Perry-Smith": (SHARED / "lee_perry_smith" / "LeePerrySmith.obj", None),
 }
 REQUIRED = ["eye_R_outer", "eye_R_inner", "eye_L_inner", "eye_L_outer", "lip_corner_R", "lip_corner_L", "nose_tip",
@@ -80,7 +81,8 @@ def main(argv: list[str] | None = None) -> int:
         auto = ict_fidelity.run(scenes["ICT-FaceKit"])
         hand = ict_fidelity.run(ict_fidelity.SCENE)
         print("\n## ICT-FaceKit AUs at intensity 1.0 against ARKit (auto rig | hand-tuned tests/scenes/ict.yaml)\n")
-        print("| AU | ARKit | cosine (auto) | ratio (auto) | cosine (hand) | ratio (hand) |\n|---|---|---:|---:|---:|---:|")
+        print("| AU | ARKit | cosine (auto) | ratio (auto) | cosine (hand) | ratio (hand) |")
+        print("|---|---|---:|---:|---:|---:|")
         for a, h in zip(auto, hand, strict=True):
             marks = ["" if ok else " ✗" for ok in ict_fidelity.meets(a)]
             print(f"| {a['au']} | {a['arkit']} | {a['cosine']:.3f}{marks[0]} | {a['ratio']:.2f}{marks[1]} | "

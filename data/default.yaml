@@ -81,7 +81,7 @@ muscles:
   - name: frontalis_inner_R
     type: sheet
     fibres: 4
-    attachments: [{at: forehead_center, offset: [-0.79, 1.98, 0.78]}, {at: forehead_center, offset: [-5.51, 2.39, -0.51]}]
+    attachments: [{at: forehead_center, offset: [-0.79, 1.5667, 1.0105]}, {at: forehead_center, offset: [-5.51, 1.9767, -0.2795]}]
     insertions: [{at: brow_R_inner, offset: [-0.6427, -0.2717, 1.8934]}, {at: brow_R_inner, offset: [-3.4327, 1.3583, 0.4534]}]
     angle: 31.88
     falloff_start: 1
@@ -91,7 +91,7 @@ muscles:
   - name: frontalis_inner_L
     type: sheet
     fibres: 4
-    attachments: [{at: forehead_center, offset: [0.79, 1.98, 0.78]}, {at: forehead_center, offset: [5.51, 2.39, -0.51]}]
+    attachments: [{at: forehead_center, offset: [0.79, 1.5667, 1.0105]}, {at: forehead_center, offset: [5.51, 1.9767, -0.2795]}]
     insertions: [{at: brow_L_inner, offset: [0.6427, -0.2717, 1.8934]}, {at: brow_L_inner, offset: [3.4327, 1.3583, 0.4534]}]
     angle: 31.88
     falloff_start: 1
@@ -101,7 +101,7 @@ muscles:
   - name: frontalis_outer_R
     type: sheet
     fibres: 4
-    attachments: [{at: forehead_center, offset: [-3.04, 2.98, -1.61]}, {at: forehead_center, offset: [-7.92, 1.65, -3.6]}]
+    attachments: [{at: forehead_center, offset: [-3.04, 2.5667, -1.3795]}, {at: forehead_center, offset: [-7.92, 1.2367, -3.3695]}]
     insertions: [{at: brow_R_mid, offset: [-0.5998, 0.151, 1.3497]}, {at: brow_R_outer, offset: [0.9364, 0.8495, 2.0263]}]
     angle: 34.01
     falloff_start: 1
@@ -111,7 +111,7 @@ muscles:
   - name: frontalis_outer_L
     type: sheet
     fibres: 4
-    attachments: [{at: forehead_center, offset: [3.04, 2.98, -1.61]}, {at: forehead_center, offset: [7.92, 1.65, -3.6]}]
+    attachments: [{at: forehead_center, offset: [3.04, 2.5667, -1.3795]}, {at: forehead_center, offset: [7.92, 1.2367, -3.3695]}]
     insertions: [{at: brow_L_mid, offset: [0.5998, 0.151, 1.3497]}, {at: brow_L_outer, offset: [-0.9364, 0.8495, 2.0263]}]
     angle: 34.01
     falloff_start: 1
@@ -159,7 +159,7 @@ muscles:
   - name: levator_nasi_R
     type: linear
     attachment: {at: eye_R_inner, offset: [0.3, 0.5, -0.2]}
-    insertion: {at: nostril_R, offset: [0, 0.2, 0]}
+    insertion: {at: nostril_R, offset: [0.6924, 0.3126, 0.2145]}
     angle: 35
     strength: 0.15
     slide: true
@@ -169,7 +169,7 @@ muscles:
   - name: levator_nasi_L
     type: linear
     attachment: {at: eye_L_inner, offset: [-0.3, 0.5, -0.2]}
-    insertion: {at: nostril_L, offset: [0, 0.2, 0]}
+    insertion: {at: nostril_L, offset: [-0.6924, 0.3126, 0.2145]}
     angle: 35
     strength: 0.15
     slide: true
@@ -198,7 +198,7 @@ muscles:
     edge: smooth
   - name: zygomatic_minor_R
     type: linear
-    attachment: {at: cheekbone_R, offset: [0, 0, -0.5]}
+    attachment: {at: cheekbone_R, offset: [-0.2889, 0.7215, -0.738]}
     insertion: {at: upper_lip_center, offset: [-1.7, -0.3, -0.5]}
     angle: 25
     strength: 0.12
@@ -206,7 +206,7 @@ muscles:
     edge: smooth
   - name: zygomatic_minor_L
     type: linear
-    attachment: {at: cheekbone_L, offset: [-0, 0, -0.5]}
+    attachment: {at: cheekbone_L, offset: [0.2889, 0.7215, -0.738]}
     insertion: {at: upper_lip_center, offset: [1.7, -0.3, -0.5]}
     angle: 25
     strength: 0.12
@@ -214,7 +214,7 @@ muscles:
     edge: smooth
   - name: zygomatic_major_R
     type: linear
-    attachment: {at: zygomatic_origin_R, offset: [-1.86, 2.19, -3.25]}
+    attachment: {at: zygomatic_origin_R, offset: [-1.9025, 3.4033, -3.3815]}
     insertion: {at: lip_corner_R, offset: [-0.71, 0.49, -1.39]}
     angle: 26.1
     strength: 0.19
@@ -222,7 +222,7 @@ muscles:
     edge: smooth
   - name: zygomatic_major_L
     type: linear
-    attachment: {at: zygomatic_origin_L, offset: [1.86, 2.19, -3.25]}
+    attachment: {at: zygomatic_origin_L, offset: [1.9025, 3.4033, -3.3815]}
     insertion: {at: lip_corner_L, offset: [0.71, 0.49, -1.39]}
     angle: 26.1
     strength: 0.19
@@ -258,7 +258,7 @@ muscles:
     edge: smooth
   - name: depressor_anguli_R
     type: linear
-    attachment: {at: chin, offset: [-5.3, -2.17, -2.24]}
+    attachment: {at: chin, offset: [-5.3, -1.5251, -1.8308]}
     insertion: {at: lip_corner_R, offset: [-0.59, -0, -0.25]}
     angle: 16.27
     strength: 0.07
@@ -266,7 +266,7 @@ muscles:
     edge: smooth
   - name: depressor_anguli_L
     type: linear
-    attachment: {at: chin, offset: [5.3, -2.17, -2.24]}
+    attachment: {at: chin, offset: [5.3, -1.5251, -1.8308]}
     insertion: {at: lip_corner_L, offset: [0.59, -0, -0.25]}
     angle: 16.27
     strength: 0.07
@@ -274,7 +274,7 @@ muscles:
     edge: smooth
   - name: depressor_labii_R
     type: linear
-    attachment: {at: chin, offset: [-1.79, -1.78, -2.47]}
+    attachment: {at: chin, offset: [-1.79, -1.1351, -2.0608]}
     insertion: {at: lower_lip_center, offset: [-0.86, 0.07, -0.34]}
     angle: 23.85
     falloff_start: 3.64
@@ -283,7 +283,7 @@ muscles:
     slide: true
   - name: depressor_labii_L
     type: linear
-    attachment: {at: chin, offset: [1.79, -1.78, -2.47]}
+    attachment: {at: chin, offset: [1.79, -1.1351, -2.0608]}
     insertion: {at: lower_lip_center, offset: [0.86, 0.07, -0.34]}
     angle: 23.85
     falloff_start: 3.64
@@ -381,7 +381,7 @@ muscles:
     protrude: 1.79
   - name: jaw
     type: jaw
-    pivot: jaw_pivot_R
+    pivot: {at: jaw_pivot_R, offset: [0, 3.1, 0.3]}
     mouth: mouth_center
     angle: 25
     blend: [-0.7, 3]
@@ -389,7 +389,7 @@ muscles:
     rigid: [mouth]
   - name: lips_part
     type: lip_part
-    pivot: jaw_pivot_R
+    pivot: {at: jaw_pivot_R, offset: [0, 3.1, 0.3]}
     mouth: mouth_center
     angle: 25
     blend: [-0.7, 3]

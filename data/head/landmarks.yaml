@@ -39,14 +39,14 @@
 #   mentalis_{S}             mentalis origin on the chin
 #   masseter_{S}             masseter belly on the jaw side
 #   chin                     chin point (pogonion)
-#   jaw_pivot_{S}            temporomandibular joint, in front of the ear (inner point; the jaw rotates about it)
-#   jaw_hinge                middle of the axis through both jaw joints (inner point)
+#   jaw_pivot_{S}            the jaw's turning axis at each side, below the joint in front of the ear (inner point)
+#   jaw_hinge                middle of the jaw's turning axis, where artist jaw-open shapes rotate (inner point)
 #   jaw_angle_{S}            jaw angle (gonion), on the skin
 #   ear_{S}                  outermost point of the ear (on the ear part)
 #   neck_base                centre of the neck cut (inner point)
 #   eye_radius               eyeball radius (a number, not a point)
 
-forehead_center: [0.0000, 5.4737, 8.9643]
+forehead_center: [0.0000, 5.8870, 8.7338]
 glabella: [0.0000, 1.6069, 9.8563]
 nasion: [0.0000, 0.6541, 9.7579]
 brow_R_inner: [-1.2750, 1.9679, 9.6997]
@@ -74,8 +74,8 @@ orbicularis_oculi_R: [-5.0508, -0.1270, 7.3460]
 orbicularis_oculi_L: [5.0508, -0.1270, 7.3460]
 nose_bridge: [0.0000, 0.1016, 9.6923]
 nose_tip: [0.0000, -3.6027, 11.7963]
-nostril_R: [-0.6299, -4.9241, 10.5240]
-nostril_L: [0.6299, -4.9241, 10.5240]
+nostril_R: [-1.3223, -5.0367, 10.3095]
+nostril_L: [1.3223, -5.0367, 10.3095]
 nasalis_R: [-0.8712, -2.6274, 9.7490]
 nasalis_L: [0.8712, -2.6274, 9.7490]
 subnasale: [0.0000, -4.9761, 10.4825]
@@ -83,10 +83,10 @@ levator_labii_R: [-1.9517, -2.0004, 9.0081]
 levator_labii_L: [1.9517, -2.0004, 9.0081]
 zygomatic_minor_R: [-3.7756, -2.3055, 8.5614]
 zygomatic_minor_L: [3.7756, -2.3055, 8.5614]
-zygomatic_origin_R: [-5.4253, -2.2520, 7.5573]
-zygomatic_origin_L: [5.4253, -2.2520, 7.5573]
-cheekbone_R: [-4.6593, -1.7142, 8.0688]
-cheekbone_L: [4.6593, -1.7142, 8.0688]
+zygomatic_origin_R: [-5.3828, -3.4653, 7.6888]
+zygomatic_origin_L: [5.3828, -3.4653, 7.6888]
+cheekbone_R: [-4.3704, -2.4357, 8.3068]
+cheekbone_L: [4.3704, -2.4357, 8.3068]
 cheek_R: [-4.0239, -5.1885, 8.4419]
 cheek_L: [4.0239, -5.1885, 8.4419]
 temple_R: [-6.6564, 2.0108, 4.5154]
@@ -108,10 +108,10 @@ mentalis_R: [-0.7519, -10.7375, 9.7042]
 mentalis_L: [0.7519, -10.7375, 9.7042]
 masseter_R: [-6.4116, -6.1630, 2.9972]
 masseter_L: [6.4116, -6.1630, 2.9972]
-chin: [0.0000, -10.7338, 9.7375]
-jaw_pivot_R: [-5.3000, -1.3000, 0.9000]
-jaw_pivot_L: [5.3000, -1.3000, 0.9000]
-jaw_hinge: [0.0000, -1.3000, 0.9000]
+chin: [0.0000, -11.3787, 9.3283]
+jaw_pivot_R: [-5.3000, -4.4000, 0.6000]
+jaw_pivot_L: [5.3000, -4.4000, 0.6000]
+jaw_hinge: [0.0000, -4.4000, 0.6000]
 jaw_angle_R: [-6.1161, -8.9038, 0.8949]
 jaw_angle_L: [6.1161, -8.9038, 0.8949]
 ear_R: [-8.7798, -1.7655, -2.0781]

@@ -53,13 +53,18 @@ DESCRIPTIONS: dict[str, str] = {
     "mentalis_{S}": "mentalis origin on the chin",
     "masseter_{S}": "masseter belly on the jaw side",
     "chin": "chin point (pogonion)",
-    "jaw_pivot_{S}": "temporomandibular joint, in front of the ear (inner point; the jaw rotates about it)",
-    "jaw_hinge": "middle of the axis through both jaw joints (inner point)",
+    "jaw_pivot_{S}": "the jaw's turning axis at each side, below the joint in front of the ear (inner point)",
+    "jaw_hinge": "middle of the jaw's turning axis, where artist jaw-open shapes rotate (inner point)",
     "jaw_angle_{S}": "jaw angle (gonion), on the skin",
     "ear_{S}": "outermost point of the ear (on the ear part)",
     "neck_base": "centre of the neck cut (inner point)",
     "eye_radius": "eyeball radius (a number, not a point)",
 }
+
+
+# The jaw's hinge as artist jaw-open shapes turn it (ICT-FaceKit's jawOpen: the fixed point of the lower teeth's
+# motion, benchmarks/ict_landmarks.py) lies below and behind the joint itself: the jaw also slides forward.
+HINGE_SHIFT = np.array([0.0, -3.1, -0.3])
 
 
 def _surface(fld: HeadField, targets: Array) -> Array:
@@ -87,12 +92,13 @@ def compute_landmarks(fld: HeadField, skin: Skin, ears: dict[str, Array]) -> dic
         "frontalis_{S}": (ex, 5.2, 9.0),
         "corrugator_{S}": (ex - 1.9, 1.4, 9.5),
         "orbicularis_oculi_{S}": (ex + 2.0, -0.1, 7.5),
-        "nostril_{S}": (0.62 * p.nose_width, ty - 0.65 * p.nose_length - 0.42, tz - 1.6),
+        # the lower outer corner of the nose wing (iBUG-68 points 31/35)
+        "nostril_{S}": (0.62 * p.nose_width + 0.64, ty - 0.65 * p.nose_length - 0.42, tz - 2.15),
         "nasalis_{S}": (0.85, -2.6, 9.5),
         "levator_labii_{S}": (ex - 1.2, -2.0, 9.0),
         "zygomatic_minor_{S}": (ex + 0.6, -2.3, 8.5),
-        "zygomatic_origin_{S}": (ex + 1.9, -2.2, 7.0),
-        "cheekbone_{S}": (4.35, -1.7, 7.5),
+        "zygomatic_origin_{S}": (ex + 1.78, -3.3, 7.0),
+        "cheekbone_{S}": (3.97, -2.35, 7.5),
         "cheek_{S}": (3.6, -4.8, 7.5),
         "temple_{S}": (p.head_width * 0.42, 2.0, 4.5),
         "risorius_{S}": (hw + 2.3, my + 0.4, 5.5),
@@ -104,7 +110,7 @@ def compute_landmarks(fld: HeadField, skin: Skin, ears: dict[str, Array]) -> dic
         "jaw_angle_{S}": (an.gonion[0] + 0.5, an.gonion[1] - 0.2, an.gonion[2]),
     }
     central: dict[str, tuple[float, float, float]] = {
-        "forehead_center": (0.0, 5.5, 9.0),
+        "forehead_center": (0.0, 6.1, 9.0),
         "glabella": (0.0, 1.5, 9.5),
         "nasion": (0.0, 0.6, 9.5),
         "procerus": (0.0, 0.0, 9.5),
@@ -113,7 +119,7 @@ def compute_landmarks(fld: HeadField, skin: Skin, ears: dict[str, Array]) -> dic
         "subnasale": an.subnasale,
         "upper_lip_center": (0.0, my + 0.45 * lf, mz),
         "lower_lip_center": (0.0, my - 0.55 * lf, mz),
-        "chin": an.chin,
+        "chin": (an.chin[0], an.chin[1] - 0.6, an.chin[2] - 0.45),  # menton, iBUG-68 point 8
     }
     names: list[str] = []
     targets: list[tuple[float, float, float]] = []
@@ -149,8 +155,8 @@ def compute_landmarks(fld: HeadField, skin: Skin, ears: dict[str, Array]) -> dic
     rim = skin.positions[mouth.rings[0]]
     out["mouth_center"] = 0.5 * (rim[n // 4] + rim[3 * n // 4])
     for side, sx in (("R", -1.0), ("L", 1.0)):
-        out[f"jaw_pivot_{side}"] = np.array(an.tmj) * np.array([sx, 1.0, 1.0])
-    out["jaw_hinge"] = np.array(an.tmj) * np.array([0.0, 1.0, 1.0])
+        out[f"jaw_pivot_{side}"] = np.array(an.tmj) * np.array([sx, 1.0, 1.0]) + HINGE_SHIFT
+    out["jaw_hinge"] = np.array(an.tmj) * np.array([0.0, 1.0, 1.0]) + HINGE_SHIFT
     for side in ("R", "L"):  # the outermost point of the ear part
         pts = ears[f"ear_{side}"]
         out[f"ear_{side}"] = pts[np.argmax(np.abs(pts[:, 0]))]

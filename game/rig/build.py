@@ -87,7 +87,9 @@ def classify(head: Head, marks: dict[str, Any], scale: float, skin: list[str]) -
     span = abs(at("eye_L_outer")[0] - at("eye_R_outer")[0])
     mouth = at("mouth_center")
     half_mouth = 0.5 * abs(at("lip_corner_L")[0] - at("lip_corner_R")[0])
-    lashes, rigid = [], []
+    lashes, rigid, shells = [], [], []
+    centres = np.stack([at("eye_R_center"), at("eye_L_center")])
+    radius = float(marks.get("eye_radius", 1.2 * scale))
     for name in head.parts:
         if name in skin or name in balls:
             continue
@@ -96,10 +98,13 @@ def classify(head: Head, marks: dict[str, Any], scale: float, skin: list[str]) -
         centre, size = 0.5 * (lo + hi), hi - lo
         if abs(centre[1] - eye_y) < 1.0 * scale and size[1] < 3.0 * scale and size[0] < span + 3.0 * scale:
             lashes.append(name)  # lashes, tear lines, occlusion shells: they follow the lids
+            gap = np.min(np.linalg.norm(pts[:, None, :] - centres[None], axis=2), axis=1)
+            if np.median(gap) < 1.15 * radius:
+                shells.append(name)  # hugs the eyeball: a shading helper for transparency, which hides the eye
         elif (abs(centre[0] - mouth[0]) < half_mouth and -3.5 * scale < centre[1] - mouth[1] < 1.5 * scale
               and centre[2] < mouth[2] and size[0] < 4.0 * half_mouth):
             rigid.append(name)  # teeth, tongue: behind the lips, follow the jaw
-    draw = list(head.parts)
+    draw = [name for name in head.parts if name not in shells]
     return Parts(draw=draw, skin=skin, eyes={s: v for s, v in eyes.items() if v}, lids=skin + lashes,
                  jaw_rigid=rigid)
 

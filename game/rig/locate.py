@@ -219,10 +219,20 @@ def eye_parts(head: Head, center: Array, scale: float) -> list[str]:
 
 
 def skin_parts(head: Head, view: HeightMap) -> list[str]:
-    """The parts that make the face's surface: each shows in at least a tenth of the front view."""
+    """The parts that make the face's surface — each shows in at least a tenth of the front view — and the parts
+    welded to them (a back of the head that shares the face's boundary vertices)."""
     shown = view.triangle[view.triangle >= 0]
     counts = np.bincount(head.triangle_part[shown], minlength=len(head.parts))
-    return [name for name, n in zip(head.parts, counts, strict=True) if n >= 0.1 * max(len(shown), 1)]
+    skin = [name for name, n in zip(head.parts, counts, strict=True) if n >= 0.1 * max(len(shown), 1)]
+    welded = True
+    while welded:
+        welded = False
+        joined = np.concatenate([head.mesh.part_positions[p] for p in skin])
+        for name in head.parts:
+            if name not in skin and np.isin(head.mesh.part_positions[name], joined).sum() >= 8:
+                skin.append(name)
+                welded = True
+    return [name for name in head.parts if name in skin]
 
 
 def openings(head: Head, located: Located, skin: list[str]) -> tuple[Array, HeightMap]:

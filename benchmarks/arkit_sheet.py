@@ -1,0 +1,108 @@
+"""The seven expressions on ICT-FaceKit: mimika's muscles beside the kit's artist ARKit shapes driven by the same
+recipe (python -m benchmarks.arkit_sheet [OUT.png]; default docs/images/expressions_vs_arkit.png).
+
+Rows: ICT's ARKit shapes, the hand-tuned rig (tests/scenes/ict.yaml), the rig `mimika rig` writes for the same
+OBJ. Each recipe of data/facs.yaml is turned into ARKit weights through the AU ↔ shape pairs of
+benchmarks/ict_fidelity.py (an AU without a side drives both sides), plus the approximations below for the AUs
+ARKit has no shape for. The ARKit face is written as a temporary OBJ and rendered with the same camera.
+"""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+ICT = ROOT.parent / "shared" / "data" / "ict_facekit"
+SCENE = ROOT / "tests" / "scenes" / "ict.yaml"
+OUT = ROOT / "docs" / "images" / "expressions_vs_arkit.png"
+FACES = ("joy", "surprise", "sadness", "anger", "fear", "disgust", "contempt")
+# AUs without an ARKit counterpart, approximated by the shapes that do that motion
+EXTRA = {"AU25": [("mouthLowerDown_L", 0.4), ("mouthLowerDown_R", 0.4), ("mouthUpperUp_L", 0.2),
+                  ("mouthUpperUp_R", 0.2)],
+         "AU23": [("mouthPress_L", 1.0), ("mouthPress_R", 1.0)],
+         "AU27": [("jawOpen", 1.0)], "AU41": [("eyeBlink_L", 0.3), ("eyeBlink_R", 0.3)],
+         "AU43": [("eyeBlink_L", 1.0), ("eyeBlink_R", 1.0)]}
+SIZE = 256
+
+
+def arkit_weights(terms: dict[str, float]) -> dict[str, float]:
+    from benchmarks.ict_fidelity import PAIRS
+
+    pairs = dict(PAIRS)
+    out: dict[str, float] = {}
+    for term, w in terms.items():
+        names = [term] if term in pairs or term in EXTRA else [term + "R", term + "L"]
+        for name in names:
+            shapes = [(pairs[name], 1.0)] if name in pairs else EXTRA.get(name, [])
+            for shape, k in shapes:
+                out[shape] = out.get(shape, 0.0) + w * k
+    return out
+
+
+def arkit_obj(weights: dict[str, float], deltas, path: Path) -> None:
+    """The neutral OBJ with its v lines moved by Σ w·delta; everything else as it was."""
+    source = ICT / "generic_neutral_mesh.obj"
+    lines = source.read_text().splitlines()
+    rows = [i for i, line in enumerate(lines) if line.startswith("v ")]
+    rest = np.array([[float(v) for v in lines[i].split()[1:4]] for i in rows])
+    moved = rest + sum(w * deltas[s].astype(np.float64) for s, w in weights.items())
+    for i, p in zip(rows, moved, strict=True):
+        lines[i] = f"v {p[0]:.6f} {p[1]:.6f} {p[2]:.6f}"
+    lines = [f"mtllib {ICT / 'ICTFaceModelMaterial.mtl'}" if line.startswith("mtllib") else line for line in lines]
+    path.write_text("\n".join(lines) + "\n")
+
+
+def render(scene: Path, out: Path, *extra: str) -> None:
+    subprocess.run([sys.executable, "-m", "game", "render", str(scene), "--out", str(out), "--size", f"{SIZE}x{SIZE}",
+                    "--no-plugins", "--mode", "clay", *extra], check=True, capture_output=True)
+
+
+def main(argv: list[str] | None = None) -> int:
+    from PIL import Image, ImageDraw
+
+    out = Path(argv[0]) if argv else OUT
+    facs = yaml.safe_load((ROOT / "data" / "facs.yaml").read_text())["expressions"]
+    deltas = np.load(ICT / "ict_expression_deltas_f16.npz")
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp_path = Path(tmp)
+        auto = tmp_path / "auto.yaml"
+        subprocess.run([sys.executable, "-m", "game", "rig", str(ICT / "generic_neutral_mesh.obj"), "--out", str(auto),
+                        "--quiet"], check=True, capture_output=True)
+        hand_text = SCENE.read_text().replace("../../../shared/data/ict_facekit/generic_neutral_mesh.obj", "FACE.obj")
+        cells: dict[tuple[int, int], Path] = {}
+        for c, face in enumerate(FACES):
+            obj = tmp_path / f"arkit_{face}.obj"
+            arkit_obj(arkit_weights(facs[face]), deltas, obj)
+            scene = tmp_path / f"arkit_{face}.yaml"
+            text = hand_text.replace("FACE.obj", str(obj))
+            text = text.replace("ict_landmarks.yaml", str(SCENE.parent / "ict_landmarks.yaml"))
+            scene.write_text(text.replace("../../data/", f"{ROOT / 'data'}/"))
+            cells[(0, c)] = tmp_path / f"a_{face}.png"
+            render(scene, cells[(0, c)])
+            cells[(1, c)] = tmp_path / f"h_{face}.png"
+            render(SCENE, cells[(1, c)], "--expression", face)
+            cells[(2, c)] = tmp_path / f"r_{face}.png"
+            render(auto, cells[(2, c)], "--expression", face)
+            print(f"arkit_sheet: {face}", file=sys.stderr)
+        labels = ["ARKit shapes", "mimika (hand rig)", "mimika rig (auto)"]
+        sheet = Image.new("RGB", (SIZE * len(FACES), SIZE * len(labels)), (30, 32, 36))
+        draw = ImageDraw.Draw(sheet)
+        for (r, c), path in cells.items():
+            sheet.paste(Image.open(path).convert("RGB"), (SIZE * c, SIZE * r))
+        for r, label in enumerate(labels):
+            draw.text((6, SIZE * r + 6), label, fill=(235, 235, 235))
+        for c, face in enumerate(FACES):
+            draw.text((SIZE * c + 6, SIZE - 18), face, fill=(235, 235, 235))
+        sheet.save(out, optimize=True)
+    print(f"wrote {out}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main(sys.argv[1:]))
