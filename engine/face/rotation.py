@@ -81,4 +81,16 @@ def rotation_basis(params: dict[str, Any], ctx: BuildContext, index: np.ndarray,
     return basis
 
 
+def rigid_positions(params: dict[str, Any], ctx: BuildContext, skin: np.ndarray) -> np.ndarray:
+    """Positions of the ``rigid`` objects (teeth, tongue) that are not already in ``skin``; an object the OBJ
+    lacks is an error at the key."""
+    rigid = params["rigid"] or []
+    for name in rigid:
+        if name not in ctx.mesh.part_positions:
+            raise ctx.fail(f"'rigid' names object '{name}', which the OBJ does not have",
+                           params["__lines__"].get("rigid", params["__line__"]))
+    extra = ctx.mesh.positions_of(rigid)
+    return extra[~np.isin(extra, skin)]
+
+
 AXIS = Field("vec3", "rotation axis in mesh coordinates (default: the scene's right axis)")

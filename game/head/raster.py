@@ -9,6 +9,8 @@ from __future__ import annotations
 import numpy as np
 from scipy import ndimage
 
+from engine.geometry.raster import covered_pixels
+
 Array = np.ndarray
 
 
@@ -27,33 +29,8 @@ def rasterize(corner_uv: Array, corner_values: Array, size: int) -> Array:
         corner_values = np.concatenate([corner_values, corner_values[wraps]])
     px = corner_uv[..., 0] * size - 0.5  # texel centres at integer coordinates
     py = (1.0 - corner_uv[..., 1]) * size - 0.5
-    x0 = np.clip(np.ceil(px.min(axis=1)), 0, size - 1).astype(int)
-    x1 = np.clip(np.floor(px.max(axis=1)), 0, size - 1).astype(int)
-    y0 = np.clip(np.ceil(py.min(axis=1)), 0, size - 1).astype(int)
-    y1 = np.clip(np.floor(py.max(axis=1)), 0, size - 1).astype(int)
-    w = np.maximum(x1 - x0 + 1, 0)
-    h = np.maximum(y1 - y0 + 1, 0)
-    counts = w * h
-    tri = np.repeat(np.arange(len(px)), counts)
-    # local texel index inside each triangle's bounding box
-    start = np.cumsum(counts) - counts
-    local = np.arange(counts.sum()) - np.repeat(start, counts)
-    tx = x0[tri] + local % np.maximum(w[tri], 1)
-    ty = y0[tri] + local // np.maximum(w[tri], 1)
-    ax, ay = px[tri, 0], py[tri, 0]
-    bx, by = px[tri, 1] - ax, py[tri, 1] - ay
-    cx, cy = px[tri, 2] - ax, py[tri, 2] - ay
-    det = bx * cy - by * cx
-    ok = np.abs(det) > 1e-12
-    det = np.where(ok, det, 1.0)
-    qx, qy = tx - ax, ty - ay
-    l1 = (qx * cy - qy * cx) / det
-    l2 = (bx * qy - by * qx) / det
-    l0 = 1.0 - l1 - l2
-    eps = -1e-6
-    inside = ok & (l0 >= eps) & (l1 >= eps) & (l2 >= eps)
-    tri, tx, ty = tri[inside], tx[inside], ty[inside]
-    lam = np.column_stack([l0[inside], l1[inside], l2[inside]])
+    tri, tx, ty, l1, l2 = covered_pixels(px, py, size, size)
+    lam = np.column_stack([1.0 - l1 - l2, l1, l2])
     vals = np.einsum("nk,nkc->nc", lam, corner_values[tri])
     channels = corner_values.shape[2]
     out = np.zeros((size, size, channels))

@@ -8,6 +8,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from engine.geometry.raster import covered_pixels
+
 Array = np.ndarray
 
 
@@ -50,36 +52,15 @@ def render(coords: Array, triangles: Array, x0: float, y0: float, step: float, w
     px = (coords[:, 0] - x0) / step
     py = (y0 - coords[:, 1]) / step
     tri_px, tri_py, tri_z = px[triangles], py[triangles], coords[triangles, 2]
-    c0 = np.clip(np.ceil(tri_px.min(axis=1)), 0, width).astype(np.int64)
-    c1 = np.clip(np.floor(tri_px.max(axis=1)), -1, width - 1).astype(np.int64)
-    r0 = np.clip(np.ceil(tri_py.min(axis=1)), 0, height).astype(np.int64)
-    r1 = np.clip(np.floor(tri_py.max(axis=1)), -1, height - 1).astype(np.int64)
-    w = np.maximum(c1 - c0 + 1, 0)
-    h = np.maximum(r1 - r0 + 1, 0)
-    counts = w * h
-    order = np.nonzero(counts)[0]
-    # triangles in batches of about ``chunk`` (triangle, pixel) pairs, so memory stays bounded
-    label = (np.cumsum(counts[order]) - counts[order]) // chunk
+    bounds = [np.clip(f(a, axis=1), -1, n) for f, a, n in ((np.min, tri_px, width), (np.max, tri_px, width),
+                                                             (np.min, tri_py, height), (np.max, tri_py, height))]
+    counts = (np.maximum(bounds[1] - bounds[0], 0) + 1) * (np.maximum(bounds[3] - bounds[2], 0) + 1)
+    # triangles in batches of about ``chunk`` candidate (triangle, pixel) pairs, so memory stays bounded
+    label = (np.cumsum(counts) - counts) // chunk
     for group in np.unique(label):
-        batch = order[label == group]
-        n = counts[batch]
-        tri = np.repeat(batch, n)
-        local = np.arange(n.sum()) - np.repeat(np.cumsum(n) - n, n)
-        col = c0[tri] + local % w[tri]
-        row = r0[tri] + local // w[tri]
-        ax, ay = tri_px[tri, 0], tri_py[tri, 0]
-        bx, by = tri_px[tri, 1] - ax, tri_py[tri, 1] - ay
-        cx, cy = tri_px[tri, 2] - ax, tri_py[tri, 2] - ay
-        det = bx * cy - by * cx
-        ok = np.abs(det) > 1e-12
-        det = np.where(ok, det, 1.0)
-        qx, qy = col - ax, row - ay
-        l1 = (qx * cy - qy * cx) / det
-        l2 = (bx * qy - by * qx) / det
-        l0 = 1.0 - l1 - l2
-        inside = ok & (l0 >= -1e-9) & (l1 >= -1e-9) & (l2 >= -1e-9)
-        tri, col, row = tri[inside], col[inside], row[inside]
-        l1, l2 = l1[inside], l2[inside]
+        batch = np.nonzero(label == group)[0]
+        tri, col, row, l1, l2 = covered_pixels(tri_px[batch], tri_py[batch], width, height)
+        tri = batch[tri]
         z = (1.0 - l1 - l2) * tri_z[tri, 0] + l1 * tri_z[tri, 1] + l2 * tri_z[tri, 2]
         flat = row * width + col
         if len(flat) == 0:

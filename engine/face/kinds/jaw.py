@@ -9,7 +9,7 @@ import numpy as np
 from engine.core.schema import Field
 from engine.deform.basis import Basis
 from engine.deform.registry import MUSCLES, BuildContext, DeformerType, register
-from engine.face.rotation import AXIS, angles_about, jaw_weights, rotation_axis, rotation_basis
+from engine.face.rotation import AXIS, angles_about, jaw_weights, rigid_positions, rotation_axis, rotation_basis
 
 
 def _build(params: dict[str, Any], ctx: BuildContext) -> Basis:
@@ -17,17 +17,11 @@ def _build(params: dict[str, Any], ctx: BuildContext) -> Basis:
     axis = rotation_axis(params, ctx, 0)
     index = ctx.candidates(params["objects"])
     weight = jaw_weights(ctx.mesh.rest[index], pivot, axis, mouth, params["blend"], params["fade"])
-    rigid = params["rigid"] or []
-    for name in rigid:
-        if name not in ctx.mesh.part_positions:
-            raise ctx.fail(f"'rigid' names object '{name}', which the OBJ does not have",
-                           params["__lines__"].get("rigid", params["__line__"]))
-    if rigid:
-        extra = ctx.mesh.positions_of(rigid)
+    extra = rigid_positions(params, ctx, index)
+    if len(extra):
         below = angles_about(ctx.mesh.rest[extra], pivot, axis, mouth) > params["split"]
-        keep = ~np.isin(extra, index)
-        index = np.concatenate([index, extra[keep]])
-        weight = np.concatenate([weight, below[keep].astype(np.float64)])
+        index = np.concatenate([index, extra])
+        weight = np.concatenate([weight, below.astype(np.float64)])
     return rotation_basis(params, ctx, index, weight, pivot, axis, params["angle"])
 
 

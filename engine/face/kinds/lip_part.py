@@ -26,7 +26,7 @@ from engine.core.numeric import ramp
 from engine.core.schema import Field
 from engine.deform.basis import Basis
 from engine.deform.registry import MUSCLES, BuildContext, DeformerType, register
-from engine.face.rotation import AXIS, angles_about, jaw_weights, rotation_axis, rotation_basis
+from engine.face.rotation import AXIS, angles_about, jaw_weights, rigid_positions, rotation_axis, rotation_basis
 
 
 def surface_distances(points: np.ndarray, triangles: np.ndarray, sources: list[int], limit: float) -> np.ndarray:
@@ -98,14 +98,8 @@ def _build(params: dict[str, Any], ctx: BuildContext) -> Basis:
     jaw = jaw_weights(rest, pivot, axis, mouth, params["blend"], params["fade"])
     weight = lip_weights(rest, _local_triangles(ctx, index), _nearest(rest, upper), _nearest(rest, lower), mouth,
                          half_width, params["soft"], params["reach"], jaw)
-    rigid = params["rigid"] or []
-    for name in rigid:
-        if name not in ctx.mesh.part_positions:
-            raise ctx.fail(f"'rigid' names object '{name}', which the OBJ does not have",
-                           params["__lines__"].get("rigid", params["__line__"]))
-    if rigid:
-        extra = ctx.mesh.positions_of(rigid)
-        extra = extra[~np.isin(extra, index)]
+    extra = rigid_positions(params, ctx, index)
+    if len(extra):
         points = ctx.mesh.rest[extra]
         below = angles_about(points, pivot, axis, mouth)
         follow = rigid_weights(points, _local_triangles(ctx, extra), upper, lower, params["soft"] * half_width,
