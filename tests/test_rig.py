@@ -171,3 +171,42 @@ def test_rerig_from_corrected_landmarks_keeps_the_old_files(rigged, tmp_path):
     marks_path.write_text(yaml.safe_dump(marks))
     broken = mimika("rig", str(obj), "--out", str(scene), "--landmarks", str(marks_path), cwd=tmp_path)
     assert broken.returncode == 2 and "lacks nose_tip" in broken.stderr and str(marks_path) in broken.stderr
+
+
+def test_vertex_order_and_units_do_not_matter(rigged, tmp_path):
+    """MakeHuman with its vertices shuffled and its decimetres written as millimetres: the same face, found in
+    the new order and the new unit."""
+    obj = HEADS["makehuman"][0]
+    lines = obj.read_text().splitlines()
+    vs = [i for i, line in enumerate(lines) if line.startswith("v ")]
+    order = np.random.default_rng(7).permutation(len(vs))  # new position k holds old vertex order[k]
+    new_index = np.empty(len(vs), dtype=int)
+    new_index[order] = np.arange(len(vs))
+    out = []
+    for line in lines:
+        if line.startswith("v "):
+            continue
+        if line.startswith("f "):
+            corners = []
+            for corner in line.split()[1:]:
+                v, *rest = corner.split("/")
+                corners.append("/".join([str(new_index[int(v) - 1] + 1), *rest]))
+            line = "f " + " ".join(corners)
+        elif line.startswith("mtllib"):
+            line = f"mtllib {obj.with_suffix('.mtl')}"
+        out.append(line)
+    positions = [[float(c) * 100.0 for c in lines[vs[k]].split()[1:4]] for k in order]
+    text = "\n".join(f"v {x:.5f} {y:.5f} {z:.5f}" for x, y, z in positions) + "\n" + "\n".join(out) + "\n"
+    shuffled = tmp_path / "shuffled.obj"
+    shuffled.write_text(text)
+    result = mimika("rig", str(shuffled), cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    assert "units detected: mm" in result.stderr
+    found = yaml.safe_load((tmp_path / "shuffled_landmarks.yaml").read_text())
+    before = yaml.safe_load(rigged["makehuman"].with_name("makehuman_landmarks.yaml").read_text())
+    eyes = np.linalg.norm(np.subtract(before["eye_R_outer"], before["eye_L_outer"]))
+    for name in REQUIRED:
+        moved = np.linalg.norm(np.asarray(found[name]) / 100.0 - np.asarray(before[name])) / eyes
+        assert moved < 0.01, (name, moved)
+    given = mimika("rig", str(shuffled), "--units", "cm", "--out", str(tmp_path / "cm.yaml"), cwd=tmp_path)
+    assert given.returncode == 0 and yaml.safe_load((tmp_path / "cm.yaml").read_text())["mesh"]["units"] == "cm"

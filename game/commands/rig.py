@@ -53,8 +53,8 @@ def run(args: argparse.Namespace) -> int:
     start = time.perf_counter()
     done = [0]
 
-    def progress(message: str) -> None:
-        done[0] += 1
+    def progress(message: str, last: bool = False) -> None:
+        done[0] = STEPS if last else done[0] + 1
         if not args.quiet:
             fill = min(done[0], STEPS) * 20 // STEPS
             print(f"rig [{'#' * fill}{'.' * (20 - fill)}] {message}", file=sys.stderr, flush=True)
@@ -62,7 +62,7 @@ def run(args: argparse.Namespace) -> int:
     rig = rig_head(obj, args.up, args.front, args.units, marks, progress)
     kept = [backup(p) for p in outputs(out, marks is None)]
     files = write_rig(rig, out, marks)
-    progress(f"wrote {', '.join(str(f) for f in files)} in {time.perf_counter() - start:.1f} s")
+    progress(f"wrote {', '.join(str(f) for f in files)} in {time.perf_counter() - start:.1f} s", last=True)
     for old, new in kept:
         if new is not None:
             print(f"mimika: kept the previous {old.name} as {new.name}", file=sys.stderr)

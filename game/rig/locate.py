@@ -422,8 +422,9 @@ def refine_brows(head: Head, located: Located, texture: Array) -> list[str]:
     def rel(name: str) -> Array:
         return (np.asarray(marks[name]) @ frame.T - located.origin) / located.scale
 
-    forehead = view.sample(rel("forehead_center")[None, :2], np.nan_to_num(texture, nan=0.0))[0]
-    skin_tone = float(np.nanmedian(texture[np.isfinite(texture)])) if np.isfinite(forehead) else 0.0
+    if not np.isfinite(texture).any():
+        return []
+    skin_tone = float(np.nanmedian(texture))  # most of a face is skin
     if skin_tone <= 0.05:
         return []
     dark = ndimage.gaussian_filter(np.nan_to_num((skin_tone - texture) / skin_tone, nan=0.0), 1.5)
@@ -444,7 +445,7 @@ def refine_brows(head: Head, located: Located, texture: Array) -> list[str]:
         strength = patch.max(axis=0)
         centre_y = ys[patch.argmax(axis=0)]
         peak = float(strength.max())
-        if peak < 0.12:  # no brow hair drawn (or too faint to trust)
+        if peak < 0.3:  # no brow hair drawn: shading alone stays under 0.2, real brows reach 0.5-0.6
             continue
         brow = strength > 0.4 * peak
         labels, count = ndimage.label(brow)
