@@ -42,6 +42,9 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
+    names = {c.__name__.rsplit(".", 1)[-1] for c in COMMANDS}
+    if argv[:1] == ["--debug"] and len(argv) > 1 and argv[1] in names:  # `mimika --debug check …`
+        argv = [argv[1], "--debug", *argv[2:]]
     if not argv or argv[0].startswith("-") and argv[0] not in ("-h", "--help"):
         argv = ["edit", *argv]
     if argv[0] == "head":  # argparse's REMAINDER drops a leading option (`head --check`): hand over directly

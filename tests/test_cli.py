@@ -47,6 +47,11 @@ def test_debug_shows_traceback(tmp_path):
     assert result.returncode == 2 and "Traceback" in result.stderr
 
 
+def test_debug_before_the_command_works_too(tmp_path):
+    result = mimika("--debug", "check", str(tmp_path / "missing.yaml"))
+    assert result.returncode == 2 and "Traceback" in result.stderr and "file not found" in result.stderr
+
+
 def test_render_writes_image(tmp_path):
     out = tmp_path / "face.png"
     result = mimika("render", MH, "--out", str(out), "--size", "160x120", "--set", "brow_R=0.5",

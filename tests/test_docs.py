@@ -100,6 +100,7 @@ def test_zone_shape_tutorial_installed_as_a_package_works_everywhere(tmp_path, d
 
     check = mimika("check", "scene.yaml")
     assert re.search(r"zone\s+cheek_R\s+ellipse\s+\d+ vertices\s+keys Y/U", check.stdout), check.stdout
+    assert "installed deformer kind ellipse from ellipse (my_ellipse:ELLIPSE)" in check.stdout
 
     images = {}
     for name, extra in (("rest", []), ("lifted", ["--set", "cheek_R=1"]), ("outlined", ["--zones"])):

@@ -115,7 +115,11 @@ def test_entry_point_plugins_run_in_render(tmp_path):
                              "--size", "64x64", "--frames", "3"], capture_output=True, text=True, env=env,
                             cwd=ROOT, timeout=120)
     assert result.returncode == 0, result.stderr
+    assert "plugin systems loaded: crashes (installed)" in result.stderr
     assert "plugin system 'crashes' disabled" in result.stderr
+    listed = subprocess.run([sys.executable, "-m", "game", "check", str(scene)], capture_output=True, text=True,
+                            env=env, cwd=ROOT, timeout=120)
+    assert "installed plugin system sine (runs unless --no-plugins)" in listed.stdout
     result = subprocess.run([sys.executable, "-m", "game", "render", str(scene), "--out", str(tmp_path / "b.png"),
                              "--size", "64x64", "--no-plugins"], capture_output=True, text=True, env=env,
                             cwd=ROOT, timeout=120)
@@ -161,3 +165,24 @@ def test_a_broken_deformer_package_is_reported_and_the_rest_works(tmp_path):
     result = check(broken)
     assert result.returncode == 2 and "Traceback" not in result.stderr
     assert "unknown shape 'ellipse'" in result.stderr and "no_such_module_anywhere" in result.stderr.splitlines()[-1]
+
+
+@pytest.mark.parametrize("text, where, message", [
+    ("trusted: 5\n", 1, "'trusted' must be a list of names, got '5'"),
+    ("trusted:\n  - [a]\n", 2, "'trusted' must be a non-empty text, got a list"),
+    ("trusts: [a]\n", 1, "unknown key 'trusts' in the allow list (did you mean 'trusted'?)"),
+    ("trusted: [\n", 2, "YAML syntax error"),
+    ("- a\n", 1, "the allow list must be a mapping"),
+])
+def test_a_malformed_allow_list_is_a_clear_error(tmp_path, text, where, message):
+    """The allow list decides what code runs: a broken one is never guessed at (exit 2, file:line)."""
+    config = tmp_path / "config" / "mimika"
+    config.mkdir(parents=True)
+    (config / "trusted.yaml").write_text(text)
+    scene = grid_scene(tmp_path, GRID_SCENE + "systems: [tests.plugin_samples:SineBrows]\n")
+    env = {**os.environ, "PYTHONPATH": str(ROOT), "XDG_CONFIG_HOME": str(tmp_path / "config")}
+    result = subprocess.run([sys.executable, "-m", "game", "render", str(scene), "--out", str(tmp_path / "a.png"),
+                             "--size", "32x32", "--no-plugins"], capture_output=True, text=True, env=env, cwd=ROOT,
+                            timeout=120)
+    assert result.returncode == 2 and "Traceback" not in result.stderr
+    assert f"trusted.yaml:{where}: " in result.stderr and message in result.stderr, result.stderr

@@ -112,6 +112,7 @@ class DeformerType:
 
 REGISTRY: dict[str, DeformerType] = {}
 LOAD_ERRORS: list[str] = []  # deformer plugins that could not be loaded, for messages and `mimika check`
+PLUGIN_KINDS: dict[str, str] = {}  # kind name -> the entry point that added it
 _loaded: set[str] = set()
 
 
@@ -161,6 +162,7 @@ def load_kinds(packages: Iterable[str], entry_points: bool = True) -> None:
         try:
             for kind in _plugin_kinds(ep.load()):
                 register(kind)
+                PLUGIN_KINDS[kind.name] = f"{ep.name} ({ep.value})"
         except Exception as exc:  # a broken package must not take every scene down with it
             message = f"deformer plugin '{ep.name}' ({ep.value}) not loaded: {type(exc).__name__}: {exc}"
             LOAD_ERRORS.append(message)

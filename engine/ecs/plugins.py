@@ -16,8 +16,8 @@ from importlib import metadata
 from pathlib import Path
 from typing import Any
 
-import yaml
-
+from engine.core.schema import Ctx, Field, check_mapping
+from engine.core.yamlio import load_yaml
 from engine.ecs.app import App, System
 
 ENTRY_POINT_GROUP = "mimika.systems"
@@ -28,15 +28,21 @@ def allow_list_path() -> Path:
     return base / "mimika" / "trusted.yaml"
 
 
+TRUSTED_FIELDS = {"trusted": Field("str_list", "scene paths (absolute) and 'module:Class' names allowed to run",
+                                   default=None)}
+
+
 def trusted_entries() -> set[str]:
-    """The per-user allow list: scene paths (absolute) and/or 'module:Class' names, one per list item."""
+    """The per-user allow list: scene paths (absolute) and/or 'module:Class' names, one per list item. A file
+    that is there but malformed is a SceneError at its line (it decides what code runs: never guess)."""
     path = allow_list_path()
-    try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except (OSError, yaml.YAMLError):
+    if not path.is_file():
         return set()
-    items = data.get("trusted", []) if isinstance(data, dict) else []
-    return {str(item) for item in items if isinstance(item, str)}
+    doc = load_yaml(path)
+    if doc is None:
+        return set()
+    values = check_mapping(Ctx(str(path)), doc, TRUSTED_FIELDS, "the allow list")
+    return set(values["trusted"] or [])
 
 
 @dataclass
@@ -76,7 +82,7 @@ def add_plugins(app: App, scene_path: Path | None, scene_systems: list[str], tru
     """Load installed plugins and (when trusted) the scene's systems into ``app``; never raises for a plugin."""
     report = PluginReport()
     candidates: list[tuple[str, Any]] = list(discover_entry_points()) if entry_points else []
-    allowed = trusted_entries()
+    allowed = trusted_entries() if scene_systems and not trust else set()
     scene_key = str(scene_path.resolve()) if scene_path else ""
     for reference in scene_systems:
         if trust or scene_key in allowed or reference in allowed:
@@ -87,13 +93,22 @@ def add_plugins(app: App, scene_path: Path | None, scene_systems: list[str], tru
                 f"Run with --trust, or add the scene path or '{reference}' under 'trusted:' in "
                 f"{allow_list_path()}"
             )
+    origins = []
     for label, source in candidates:
         try:
             system = load_reference(source) if isinstance(source, str) else _instantiate(source.load(), label)
             app.add_system(system)
             report.loaded.append(system.name)
+            origins.append(f"{system.name} ({'the scene' if isinstance(source, str) else 'installed'})")
         except Exception as exc:  # a broken plugin is reported and left out; the editor still starts
             report.failed.append(f"plugin '{label}' not loaded: {type(exc).__name__}: {exc}")
+    if origins:
+        app.report(f"plugin systems loaded: {', '.join(origins)}")
     for message in report.skipped + report.failed:
         app.report(message)
     return report
+
+
+def installed() -> list[str]:
+    """Names of the installed plugin systems (entry points), without loading them."""
+    return sorted(name for name, _ in discover_entry_points())

@@ -24,6 +24,15 @@ def run(args: argparse.Namespace) -> int:
     for d, basis in zip(spec.deformers, scene.bases, strict=True):
         keys = "/".join(k for k in (d.increase, d.decrease) if k) or "-"
         print(f"  {d.kind.section.noun:<6} {d.name:<20} {d.type:<10} {basis.count:>6} vertices  keys {keys}")
+    for system in spec.systems:
+        print(f"  system {system} (named by the scene: runs with --trust or when listed in trusted.yaml)")
+    from engine.deform.registry import PLUGIN_KINDS
+    from engine.ecs.plugins import installed
+
+    for name, source in PLUGIN_KINDS.items():
+        print(f"  installed deformer kind {name} from {source}")
+    for name in installed():
+        print(f"  installed plugin system {name} (runs unless --no-plugins)")
     facs = spec.facs
     if facs.action_units or facs.expressions:
         print(f"  {len(facs.action_units)} action units, {len(facs.expressions)} expressions:")
