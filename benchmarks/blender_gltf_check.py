@@ -21,8 +21,9 @@ import numpy as np
 
 from engine.deform.evaluate import evaluate
 from engine.export.morph import scene_influence
-from engine.export.scene_gltf import UNIT_METRES, contractions_for, export_glb
+from engine.export.scene_gltf import contractions_for, export_glb
 from engine.scene.build import load_scene
+from engine.scene.spec import UNIT_METRES
 
 ROOT = Path(__file__).resolve().parents[1]
 SCRIPT = Path(__file__).with_name("blender_gltf_import.py")

@@ -27,9 +27,8 @@ from engine.export.morph import Target, build_targets, scene_influence, target_w
 from engine.face.animation import Timeline
 from engine.geometry.objfile import Material
 from engine.scene.build import Scene
-from engine.scene.spec import SceneSpec
+from engine.scene.spec import UNIT_METRES, SceneSpec
 
-UNIT_METRES = {"mm": 0.001, "cm": 0.01, "dm": 0.1, "m": 1.0}
 
 
 def contractions_for(spec: SceneSpec, values: Mapping[str, float]) -> np.ndarray:

@@ -22,6 +22,7 @@ from engine.geometry.mesh import AXES
 KIND_PACKAGES = ("engine.deform.kinds", "engine.face.kinds")
 
 AXIS_NAMES = tuple(AXES)
+UNIT_METRES = {"mm": 0.001, "cm": 0.01, "dm": 0.1, "m": 1.0, "in": 0.0254, "ft": 0.3048}
 
 TOP_FIELDS = {
     "mesh": Field("mapping", "the OBJ file and how to read it", required=True),
@@ -37,7 +38,8 @@ MESH_FIELDS = {
     "obj": Field("str", "path of the OBJ file, relative to the scene file", required=True),
     "up": Field("str", "axis pointing up in the OBJ", default="+y", extra={"choices": AXIS_NAMES}),
     "front": Field("str", "axis the face looks along", default="+z", extra={"choices": AXIS_NAMES}),
-    "units": Field("str", "length unit of the OBJ, for display only (e.g. cm, dm, m)", default="units"),
+    "units": Field("str", "length unit of the OBJ: glTF export scales the head to metres by it (omitted: 1 unit "
+                   "is written as 1 m)", extra={"choices": tuple(UNIT_METRES)}),
     "draw": Field("str_list", "objects to draw (default: every object no zone uses as corners)"),
     "select": Field("str_list", "objects zones select vertices from (default: the drawn objects)"),
     "double_sided": Field("bool", "draw back faces too (for open or inconsistently wound meshes); off culls "
@@ -100,7 +102,7 @@ class SceneSpec:
     obj_path: Path
     up: str
     front: str
-    units: str
+    units: str | None  # None: not given
     draw: list[str] | None
     select: list[str] | None
     double_sided: bool

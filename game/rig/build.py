@@ -62,14 +62,14 @@ def head_path(head: Head) -> Path:
     return head.obj.path
 
 
-def choose_units(scale: float, units: str | None, progress: Progress) -> str:
+def choose_units(scale: float, units: str | None, progress: Progress) -> str | None:
     if units is not None:
         return units
     name = min(UNITS, key=lambda u: abs(math.log(scale / UNITS[u])))
     if abs(math.log(scale / UNITS[name])) > math.log(1.6):
-        progress(f"units not recognised ({scale:.3g} per cm of a typical head); written as 'units' "
+        progress(f"units not recognised ({scale:.3g} per cm of a typical head); none written "
                  "(give --units if you know them)")
-        return "units"
+        return None
     progress(f"units detected: {name}")
     return name
 

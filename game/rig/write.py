@@ -107,7 +107,7 @@ class Rig:
     obj: Path
     up: str
     front: str
-    units: str
+    units: str | None
     landmarks: dict[str, Any]  # OBJ coordinates
     scale: float  # OBJ units per centimetre of the template
     frame: np.ndarray
@@ -133,7 +133,7 @@ def scene_text(rig: Rig, scene_path: Path, landmarks_path: Path, facs_path: Path
         f"  obj: {rel(rig.obj)}",
         f"  up: {rig.up}",
         f"  front: {rig.front}",
-        f"  units: {rig.units}",
+        *([f"  units: {rig.units}"] if rig.units else []),
         f"  draw: {flow(rig.parts.draw)}",
         f"  select: {flow(rig.parts.skin)}",
         f"landmarks: {rel(landmarks_path)}",
@@ -159,7 +159,7 @@ def write_rig(rig: Rig, scene_path: Path, landmarks_path: Path | None = None) ->
     facs_path = Path(f"{stem}_facs.yaml")
     if landmarks_path is None:
         landmarks_path = Path(f"{stem}_landmarks.yaml")
-        text = landmarks_yaml(rig.landmarks, rig.obj.name, rig.units)
+        text = landmarks_yaml(rig.landmarks, rig.obj.name, rig.units or "its units")
         atomic_write_bytes(landmarks_path, text.encode("utf-8"))
         written.append(landmarks_path)
     scene, muscles = scene_text(rig, scene_path, landmarks_path, facs_path)

@@ -108,6 +108,12 @@ cases:
   - id: axis_name_invalid
     scene: {replace: [["  select: [front]\n", "  select: [front]\n  up: y\n"]]}
     expect: ["scene.yaml:4:", "'up' must be one of", "did you mean '+y'"]
+  - id: units_unknown
+    scene: {replace: [["  select: [front]\n", "  select: [front]\n  units: furlong\n"]]}
+    expect: ["scene.yaml:4:", "'units' must be one of mm, cm, dm, m, in, ft; got 'furlong'"]
+  - id: units_misspelt
+    scene: {replace: [["  select: [front]\n", "  select: [front]\n  units: cms\n"]]}
+    expect: ["scene.yaml:4:", "'units' must be one of", "did you mean 'cm'"]
   - id: range_reversed
     scene: {replace: [["  - name: rect\n", "  - name: rect\n    range: [1, -1]\n"]]}
     expect: ["scene.yaml:6:", "'range' is reversed or empty: low 1.0 must be less than high -1.0"]
