@@ -14,7 +14,7 @@ MAX_UNKEYED = 8  # muscles without keys are listed only while they move, at most
 HELP = [
     "X reset  P screenshot  C/V/B wire/textured/clay",
     "N/M zones on/off  L vertices of the zone in use",
-    "1-9 presets (0 neutral, -/= intensity)  F5 save face",
+    "{presets} (0 neutral, -/= intensity)  F5 save face",
     "H hide help  Home camera  Esc quit",
     "mouse: left rotate, right/wheel zoom, middle pan",
 ]
@@ -56,7 +56,8 @@ def hud_lines(deformers: list[tuple[DeformerSpec, float]], fps: float, settings:
         listed = "  ".join(f"{i + 1} {name}" for i, name in enumerate(presets))
         lines += wrap(f"presets ({intensity:.2f}): {listed}")
     lines.append("")
-    lines += HELP
+    keys = f"1-{len(presets)} presets" if presets and len(presets) > 1 else "1 preset" if presets else "no presets"
+    lines += [line.format(presets=keys) for line in HELP]
     lines += [f"{key:<4} {action}"[:52] for key, action in (plugin_keys or {}).items()]
     if messages:
         lines.append("")
