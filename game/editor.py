@@ -17,14 +17,18 @@ from engine.face.facs import EXPRESSION_PREFIX
 from engine.face.save import save_expression
 from engine.scene.build import Scene
 from game.keymap import BUILTIN_KEYS, reserved
+from game.options import View
 
 
 def run_editor(scene: Scene, width: int, height: int, screenshot_dir: Path, frames: int = 0,
-               trust: bool = False, plugins: bool = True, faces_file: Path = Path("expressions.yaml")) -> int:
+               trust: bool = False, plugins: bool = True, faces_file: Path = Path("expressions.yaml"),
+               view: View | None = None) -> int:
     from engine.gl.context import use_headless
 
     use_headless(False)  # before anything imports pyglet.gl: a real window (GLX)
     editor = Editor(scene, width, height, screenshot_dir, frames, trust, plugins, faces_file)
+    if view is not None:
+        view.apply(camera())
     return editor.run()
 
 

@@ -10,9 +10,13 @@ import argparse
 import math
 import os
 import sys
+from dataclasses import dataclass
 from pathlib import Path
 
-from engine.core.errors import UsageError
+import numpy as np
+
+from engine.core.errors import UsageError, did_you_mean
+from engine.geometry.camera import OrbitCamera
 from engine.scene.build import Scene, load_scene
 
 MAX_SIZE = 8192
@@ -100,3 +104,56 @@ def common_parents() -> tuple[argparse.ArgumentParser, argparse.ArgumentParser]:
                          help="run the plugin systems the scene names (scene files cannot run code otherwise)")
     plugins.add_argument("--no-plugins", action="store_true", help="do not load installed plugin systems")
     return common, plugins
+
+
+def add_view_options(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--yaw", help="camera yaw in degrees (positive: toward the head's left side)")
+    parser.add_argument("--pitch", help="camera pitch in degrees (positive: from above)")
+    parser.add_argument("--target", metavar="LANDMARK|X,Y,Z",
+                        help="point the camera looks at: a landmark of the scene or mesh coordinates")
+    parser.add_argument("--distance", help="camera distance from the target, in head sizes (the scene's default "
+                                           "is its camera.distance)")
+
+
+@dataclass
+class View:
+    yaw: float | None = None
+    pitch: float | None = None
+    target: np.ndarray | None = None
+    distance: float | None = None
+
+    def apply(self, camera: OrbitCamera) -> None:
+        """Set the orbit camera, and make it the view Home returns to."""
+        for key in ("yaw", "pitch", "distance"):
+            if getattr(self, key) is not None:
+                setattr(camera, key, getattr(self, key))
+                camera.home[key] = getattr(self, key)
+        if self.target is not None:
+            camera.target = self.target.copy()
+            camera.home["target"] = self.target.copy()
+
+
+def parse_view(args: argparse.Namespace, scene: Scene) -> View:
+    """The view options, checked against the scene (a landmark target must exist)."""
+    view = View(
+        yaw=parse_number(args.yaw, "--yaw", -3600, 3600) if args.yaw is not None else None,
+        pitch=parse_number(args.pitch, "--pitch", -89, 89) if args.pitch is not None else None,
+        distance=parse_number(args.distance, "--distance", 0.05, 20) if args.distance is not None else None,
+    )
+    if args.target is not None:
+        text = args.target.strip()
+        marks = scene.spec.landmarks
+        if "," in text:
+            parts = text.split(",")
+            if len(parts) != 3:
+                raise UsageError(f"expected a landmark name or X,Y,Z, got '{args.target}'", "--target")
+            view.target = np.array([parse_number(p, "--target") for p in parts])
+        elif isinstance(marks.get(text), tuple):
+            view.target = np.asarray(marks[text], dtype=np.float64)
+        else:
+            points = [k for k, v in marks.items() if isinstance(v, tuple)]
+            known = ", ".join(points[:12]) + (" …" if len(points) > 12 else "") if points else \
+                "none (the scene has no landmarks file)"
+            raise UsageError(f"'{text}' is no landmark of the scene{did_you_mean(text, points)}; landmarks: {known}",
+                             "--target")
+    return view

@@ -52,6 +52,18 @@ def test_debug_before_the_command_works_too(tmp_path):
     assert result.returncode == 2 and "Traceback" in result.stderr and "file not found" in result.stderr
 
 
+def test_render_frames_a_landmark_from_a_distance(tmp_path):
+    """--target LANDMARK --distance D: the nose tip fills the middle of a close view."""
+    wide, close = tmp_path / "wide.png", tmp_path / "close.png"
+    for out, extra in ((wide, []), (close, ["--target", "nose_tip", "--distance", "0.25"])):
+        result = mimika("render", "--out", str(out), "--size", "96x96", "--no-plugins", "--mode", "clay", *extra)
+        assert result.returncode == 0, result.stderr
+    a, b = (np.asarray(Image.open(p).convert("L")).astype(int) for p in (wide, close))
+    background = a[0, 0]
+    assert (np.abs(b - background) > 10).mean() > 0.95, "close up, the face fills the frame"
+    assert (np.abs(a - background) > 10).mean() < 0.7
+
+
 def test_render_writes_image(tmp_path):
     out = tmp_path / "face.png"
     result = mimika("render", MH, "--out", str(out), "--size", "160x120", "--set", "brow_R=0.5",

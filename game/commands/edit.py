@@ -6,7 +6,7 @@ import argparse
 from pathlib import Path
 
 from game import DEFAULT_SCENE
-from game.options import load_scene_reporting, parse_size
+from game.options import add_view_options, load_scene_reporting, parse_size, parse_view
 
 
 def add_parser(sub: argparse._SubParsersAction, common: argparse.ArgumentParser,
@@ -16,6 +16,7 @@ def add_parser(sub: argparse._SubParsersAction, common: argparse.ArgumentParser,
     edit.add_argument("--size", default="1280x720", help="window size WxH (default 1280x720)")
     edit.add_argument("--screenshots", default="screenshots", help="folder for P screenshots")
     edit.add_argument("--faces", default="expressions.yaml", help="YAML file F5 saves faces into")
+    add_view_options(edit)
     edit.add_argument("--frames", type=int, default=0, help=argparse.SUPPRESS)  # tests: quit after N frames
     edit.set_defaults(func=run)
 
@@ -25,7 +26,8 @@ def run(args: argparse.Namespace) -> int:
 
     width, height = parse_size(args.size)
     scene = load_scene_reporting(args.scene, reserved())
+    view = parse_view(args, scene)
     from game.editor import run_editor
 
     return run_editor(scene, width, height, Path(args.screenshots), frames=args.frames, trust=args.trust,
-                      plugins=not args.no_plugins, faces_file=Path(args.faces))
+                      plugins=not args.no_plugins, faces_file=Path(args.faces), view=view)

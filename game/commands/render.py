@@ -7,7 +7,15 @@ from pathlib import Path
 
 from engine.core.errors import UsageError
 from game import DEFAULT_SCENE
-from game.options import check_output, check_pattern, load_scene_reporting, parse_assignment, parse_number, parse_size
+from game.options import (
+    add_view_options,
+    check_output,
+    check_pattern,
+    load_scene_reporting,
+    parse_assignment,
+    parse_size,
+    parse_view,
+)
 
 
 def add_parser(sub: argparse._SubParsersAction, common: argparse.ArgumentParser,
@@ -20,8 +28,7 @@ def add_parser(sub: argparse._SubParsersAction, common: argparse.ArgumentParser,
     render.add_argument("--size", default="800x800", help="image size WxH (default 800x800)")
     render.add_argument("--mode", choices=("textured", "wireframe", "clay"), default="textured")
     render.add_argument("--zones", action="store_true", help="draw the zones as translucent overlays")
-    render.add_argument("--yaw", help="camera yaw in degrees (positive: toward the head's left side)")
-    render.add_argument("--pitch", help="camera pitch in degrees (positive: from above)")
+    add_view_options(render)
     render.add_argument("--frames", type=int, default=1, help="frames of the systems to run before capturing")
     render.add_argument("--samples", type=int, choices=(0, 2, 4, 8), default=4, help="multisampling")
     render.add_argument("--expression", action="append", default=[], metavar="NAME[=I]",
@@ -38,8 +45,6 @@ def add_parser(sub: argparse._SubParsersAction, common: argparse.ArgumentParser,
 
 def run(args: argparse.Namespace) -> int:
     width, height = parse_size(args.size)
-    yaw = parse_number(args.yaw, "--yaw", -3600, 3600) if args.yaw is not None else None
-    pitch = parse_number(args.pitch, "--pitch", -89, 89) if args.pitch is not None else None
     if not 1 <= args.frames <= 100_000:
         raise UsageError(f"must be between 1 and 100000, got {args.frames}", "--frames")
     assignments = [parse_assignment(text, "--set") for text in args.set]
@@ -57,6 +62,7 @@ def run(args: argparse.Namespace) -> int:
     from game.keymap import reserved
 
     scene = load_scene_reporting(args.scene, reserved())
+    view = parse_view(args, scene)
 
     from engine.gl.context import use_headless
 
@@ -88,11 +94,7 @@ def run(args: argparse.Namespace) -> int:
                 raise UsageError(f"{value:g} is outside the range [{spec.range[0]:g}, {spec.range[1]:g}] of "
                                  f"'{name}'", "--set")
             set_contraction(name, value, "--set")
-        cam = camera()
-        if yaw is not None:
-            cam.yaw = yaw
-        if pitch is not None:
-            cam.pitch = pitch
+        view.apply(camera())
         settings = app.get(RenderSettings)
         settings.mode = args.mode
         settings.show_zones = args.zones

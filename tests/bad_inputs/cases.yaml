@@ -108,6 +108,15 @@ cases:
   - id: axis_name_invalid
     scene: {replace: [["  select: [front]\n", "  select: [front]\n  up: y\n"]]}
     expect: ["scene.yaml:4:", "'up' must be one of", "did you mean '+y'"]
+  - id: target_unknown_landmark
+    args: [*render, --target, nose]
+    expect: ["--target: 'nose' is no landmark of the scene", "no landmarks file"]
+  - id: target_two_numbers
+    args: [*render, --target, "1,2"]
+    expect: ["--target: expected a landmark name or X,Y,Z, got '1,2'"]
+  - id: distance_out_of_range
+    args: [*render, --distance, "0"]
+    expect: ["--distance: must be between 0.05 and 20, got 0"]
   - id: units_unknown
     scene: {replace: [["  select: [front]\n", "  select: [front]\n  units: furlong\n"]]}
     expect: ["scene.yaml:4:", "'units' must be one of mm, cm, dm, m, in, ft; got 'furlong'"]
