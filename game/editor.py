@@ -3,8 +3,11 @@ camera, P saves a screenshot rendered offscreen at the window's size, the scene 
 
 from __future__ import annotations
 
+import math
 import time
 from pathlib import Path
+
+import numpy as np
 
 from engine.core.errors import MimikaError
 from engine.ecs.app import App
@@ -15,6 +18,7 @@ from engine.ecs.runtime import make_app
 from engine.ecs.world import apply_face, camera, contraction, deformers, reset
 from engine.face.facs import EXPRESSION_PREFIX
 from engine.face.save import save_expression
+from engine.geometry.camera import OrbitCamera
 from engine.scene.build import Scene
 from game.keymap import BUILTIN_KEYS, reserved
 from game.options import View
@@ -141,6 +145,7 @@ class Editor:
             "H": lambda: setattr(self.hud, "visible", not self.hud.visible),
             "L": lambda: setattr(self.settings, "show_selection", not self.settings.show_selection),
             "HOME": lambda: camera().reset(),
+            "PERIOD": self._frame_in_use,
         }
         presets = self._presets()
         if name in actions:
@@ -161,6 +166,14 @@ class Editor:
         elif symbol == self.key.ESCAPE:
             self._close_soon()
         return self.pyglet.event.EVENT_HANDLED
+
+    def _frame_in_use(self) -> None:
+        name = self.settings.highlight
+        item = next((d for d in deformers() if d.spec.name == name and d.basis is not None), None)
+        if item is None or item.basis.count == 0:
+            self.app.report("nothing to frame: key a zone or muscle first")
+            return
+        frame_on(camera(), self.app.get(SceneState).scene.mesh.rest[item.basis.index])
 
     def _presets(self) -> list[str]:
         return list(self.app.get(SceneState).scene.spec.facs.expressions)[:9]
@@ -220,6 +233,14 @@ class Editor:
         frames, elapsed = self.frame - first, end - since
         print(f"frames: {self.frame}, mean fps: {frames / elapsed if elapsed > 0 else 0.0:.1f}")
         return 0
+
+
+def frame_on(cam: OrbitCamera, points: np.ndarray) -> None:
+    """Look at the points' centre from the current direction, close enough that they fill most of the view."""
+    lo, hi = points.min(axis=0), points.max(axis=0)
+    cam.target = 0.5 * (lo + hi)
+    radius = max(0.5 * float(np.linalg.norm(hi - lo)), 1e-3 * cam.size)
+    cam.distance = float(np.clip(1.6 * radius / (cam.size * math.tan(math.radians(cam.fov) / 2)), 0.15, 8.0))
 
 
 def check_plugin_keys(app: App) -> dict[str, str]:

@@ -15,7 +15,7 @@ HELP = [
     "X reset  P screenshot  C/V/B wire/textured/clay",
     "N/M zones on/off  L vertices of the zone in use",
     "{presets} (0 neutral, -/= intensity)  F5 save face",
-    "H hide help  Home camera  Esc quit",
+    "H hide help  Home camera  . frame zone  Esc quit",
     "mouse: left rotate, right/wheel zoom, middle pan",
 ]
 

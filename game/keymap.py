@@ -13,6 +13,7 @@ BUILTIN_KEYS: dict[str, str] = {
     "H": "show/hide this help",
     "L": "show/hide the vertices of the zone being edited (last key used or last reloaded)",
     "HOME": "reset the camera",
+    "PERIOD": "frame the zone or muscle in use (the last one keyed or edited)",
     "1-9": "apply the scene's expression presets in order (0: neutral)",
     "-/=": "lower / raise the preset intensity",
     "F5": "save the current face as a named expression (expressions.yaml)",
