@@ -210,3 +210,16 @@ def test_vertex_order_and_units_do_not_matter(rigged, tmp_path):
         assert moved < 0.01, (name, moved)
     given = mimika("rig", str(shuffled), "--units", "cm", "--out", str(tmp_path / "cm.yaml"), cwd=tmp_path)
     assert given.returncode == 0 and yaml.safe_load((tmp_path / "cm.yaml").read_text())["mesh"]["units"] == "cm"
+
+
+def test_the_template_rigged_as_a_new_head_finds_its_own_landmarks(tmp_path):
+    """The generated head, rigged like any OBJ: the eyes, nose and lips land where its own file puts them (its
+    painted brows end short of where the vocabulary puts brow tails, so the outer brows are left out)."""
+    result = mimika("rig", str(ROOT / "data" / "head" / "head.obj"), "--out", str(tmp_path / "self.yaml"),
+                    cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    found = yaml.safe_load((tmp_path / "self_landmarks.yaml").read_text())
+    truth = yaml.safe_load((ROOT / "data" / "head" / "landmarks.yaml").read_text())
+    eyes = np.linalg.norm(np.subtract(truth["eye_R_outer"], truth["eye_L_outer"]))
+    errors = {k: float(np.linalg.norm(np.subtract(found[k], truth[k])) / eyes) for k in REQUIRED[:7]}
+    assert max(errors.values()) < 0.03, errors

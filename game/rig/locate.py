@@ -28,6 +28,7 @@ STEP = 0.1  # cm per pixel
 RELIEF_SIGMA = 1.0  # cm: features smaller than this are kept, the skull's curvature goes
 SURFACE = 0.3  # cm: template landmarks closer than this to the frontmost surface are on the skin
 OPEN_CREASE = 0.3  # cm: how deep an open slit (a hole in the skin) counts as a crease
+HOLE_DEPTH = 1.6  # cm: seen through a hole, the skin is this far behind its rim (a nose side wall is not)
 
 Progress = Callable[[str], None]
 
@@ -247,7 +248,7 @@ def openings(head: Head, located: Located, skin: list[str]) -> tuple[Array, Heig
     skin_view = render(coords, triangles, view.x0, view.y0, view.step, view.depth.shape[1], view.depth.shape[0])
     depth = skin_view.depth
     around = ndimage.grey_dilation(np.nan_to_num(depth, nan=-1e9), size=int(round(1.2 / view.step)))
-    hole = np.isnan(depth) | (depth < around - 0.8)  # through the hole: far behind the rim around it
+    hole = np.isnan(depth) | (depth < around - HOLE_DEPTH)  # through the hole: far behind the rim around it
     return hole, skin_view
 
 
