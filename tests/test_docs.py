@@ -61,12 +61,12 @@ def block_with(path, language: str, marker: str) -> str:
 
 
 def test_zone_shape_tutorial_is_one_short_module():
-    source = block_with(ROOT / "docs" / "plugins.md", "python", "ELLIPSE = DeformerType")
+    source = block_with(ROOT / "docs" / "plugins.md", "python", "BUMP = DeformerType")
     assert len(source.strip().splitlines()) < 60
 
 
 def test_zone_shape_tutorial_installed_as_a_package_works_everywhere(tmp_path, display):
-    """docs/plugins.md's ellipse shape, pip-installed as written: check, render (moved and outlined), export
+    """docs/plugins.md's bump shape, pip-installed as written: check, render (moved and outlined), export
     (its morph target) and the editor window all know the new shape."""
     import json
     import os
@@ -77,17 +77,17 @@ def test_zone_shape_tutorial_installed_as_a_package_works_everywhere(tmp_path, d
     from PIL import Image
 
     doc = ROOT / "docs" / "plugins.md"
-    package = tmp_path / "my-ellipse"
+    package = tmp_path / "my-bump"
     package.mkdir()
-    (package / "my_ellipse.py").write_text(block_with(doc, "python", "ELLIPSE = DeformerType"))
+    (package / "my_bump.py").write_text(block_with(doc, "python", "BUMP = DeformerType"))
     (package / "pyproject.toml").write_text(block_with(doc, "toml", "mimika.deformers"))
     site = tmp_path / "site"
     subprocess.run([sys.executable, "-m", "pip", "install", "-q", "--no-deps", "--no-build-isolation", "--no-index",
                     "--target", str(site), str(package)], check=True, capture_output=True, timeout=300)
-    assert (site / "my_ellipse.py").is_file()
+    assert (site / "my_bump.py").is_file()
     scene = (ROOT / "data" / "default.yaml").read_text()
     scene = scene.replace(": head/", f": {ROOT}/data/head/").replace(": facs.yaml", f": {ROOT}/data/facs.yaml")
-    zone = block_with(doc, "yaml", "shape: ellipse")
+    zone = block_with(doc, "yaml", "shape: bump")
     (tmp_path / "scene.yaml").write_text(scene.replace("\nzones:\n", "\nzones:\n" + zone, 1))
     env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), str(site)])}
 
@@ -99,8 +99,8 @@ def test_zone_shape_tutorial_installed_as_a_package_works_everywhere(tmp_path, d
         return result
 
     check = mimika("check", "scene.yaml")
-    assert re.search(r"zone\s+cheek_R\s+ellipse\s+\d+ vertices\s+keys Y/U", check.stdout), check.stdout
-    assert "installed deformer kind ellipse from ellipse (my_ellipse:ELLIPSE)" in check.stdout
+    assert re.search(r"zone\s+cheek_R\s+bump\s+\d+ vertices\s+keys Y/U", check.stdout), check.stdout
+    assert "installed deformer kind bump from bump (my_bump:BUMP)" in check.stdout
 
     images = {}
     for name, extra in (("rest", []), ("lifted", ["--set", "cheek_R=1"]), ("outlined", ["--zones"])):
@@ -108,7 +108,7 @@ def test_zone_shape_tutorial_installed_as_a_package_works_everywhere(tmp_path, d
         images[name] = np.asarray(Image.open(tmp_path / f"{name}.png")).astype(int)
     moved = np.abs(images["lifted"] - images["rest"]).max(axis=2) > 20
     outlined = np.abs(images["outlined"] - images["rest"]).max(axis=2) > 20
-    assert moved.sum() > 30 and outlined.sum() > 30, "the ellipse must move the cheek and draw its outline"
+    assert moved.sum() > 30 and outlined.sum() > 30, "the bump must move the cheek and draw its outline"
     rows, cols = np.nonzero(moved)
     assert rows.min() > 256 * 0.4 and cols.max() < 256 * 0.6, "only the person's right cheek may move"
 
@@ -122,3 +122,16 @@ def test_zone_shape_tutorial_installed_as_a_package_works_everywhere(tmp_path, d
     edit = mimika("edit", "scene.yaml", "--frames", "20", "--no-plugins", "--size", "320x240",
                   display_name=display)
     assert "no overlay" not in edit.stderr and "frames: 20" in edit.stdout
+
+
+def test_free_form_zone_example_loads(tmp_path):
+    """docs/scene-format.md's ellipse and polygon zones, pasted into the bundled scene's zones, load and select."""
+    block = block_with(ROOT / "docs" / "scene-format.md", "yaml", "shape: polygon")
+    scene = (ROOT / "data" / "default.yaml").read_text()
+    scene = scene.replace(": head/", f": {ROOT}/data/head/").replace(": facs.yaml", f": {ROOT}/data/facs.yaml")
+    path = tmp_path / "scene.yaml"
+    path.write_text(scene.replace("\nzones:\n", "\nzones:\n" + block, 1))
+    loaded = load_scene(path)
+    kinds = {d.name: d.type for d in loaded.spec.deformers}
+    assert kinds["cheek_R"] == "ellipse" and kinds["chin_zone"] == "polygon"
+    assert all(b.count > 0 for b in loaded.bases)

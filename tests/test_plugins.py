@@ -145,7 +145,7 @@ def test_a_broken_deformer_package_is_reported_and_the_rest_works(tmp_path):
     """Two installed deformer packages, one that fails to import and one whose kind takes a built-in name: both
     are reported on stderr, every other kind still works, and a scene naming the broken shape says why."""
     site = tmp_path / "site"
-    _fake_distribution(site, "no_such_module_anywhere:ELLIPSE", "mimika.deformers", "ellipse")
+    _fake_distribution(site, "no_such_module_anywhere:BLOB", "mimika.deformers", "blob")
     _fake_distribution(site, "tests.plugin_samples:TAKEN_NAME", "mimika.deformers", "taken")
     env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), str(site)])}
     scene = grid_scene(tmp_path)
@@ -156,15 +156,15 @@ def test_a_broken_deformer_package_is_reported_and_the_rest_works(tmp_path):
 
     result = check(scene)
     assert result.returncode == 0, result.stderr
-    assert ("deformer plugin 'ellipse' (no_such_module_anywhere:ELLIPSE) not loaded: ModuleNotFoundError"
+    assert ("deformer plugin 'blob' (no_such_module_anywhere:BLOB) not loaded: ModuleNotFoundError"
             in result.stderr)
     assert "deformer plugin 'taken' (tests.plugin_samples:TAKEN_NAME) not loaded: ValueError: a deformer kind " \
            "named 'rectangle' exists already" in result.stderr
     broken = tmp_path / "broken.yaml"
-    broken.write_text(scene.read_text().replace("shape: rectangle", "shape: ellipse", 1))
+    broken.write_text(scene.read_text().replace("shape: rectangle", "shape: blob", 1))
     result = check(broken)
     assert result.returncode == 2 and "Traceback" not in result.stderr
-    assert "unknown shape 'ellipse'" in result.stderr and "no_such_module_anywhere" in result.stderr.splitlines()[-1]
+    assert "unknown shape 'blob'" in result.stderr and "no_such_module_anywhere" in result.stderr.splitlines()[-1]
 
 
 @pytest.mark.parametrize("text, where, message", [

@@ -99,6 +99,13 @@ def _vec3(ctx: Ctx, key: str, value: Any, line: int) -> tuple[float, float, floa
     return tuple(_number(ctx, key, v, line, {}) for v in value)  # type: ignore[return-value]
 
 
+def _pair(ctx: Ctx, key: str, value: Any, line: int, extra: dict[str, Any]) -> tuple[float, float]:
+    """Two numbers [a, b] (each checked against ``extra``: min, max, positive)."""
+    if not isinstance(value, list) or len(value) != 2:
+        raise ctx.fail(f"'{key}' must be a list of 2 numbers [a, b], got {_type_name(value)}", line)
+    return tuple(_number(ctx, key, v, line, extra) for v in value)  # type: ignore[return-value]
+
+
 def _point(ctx: Ctx, key: str, value: Any, line: int, extra: dict[str, Any]) -> PointRef:
     if isinstance(value, str):
         return PointRef(landmark=value, line=line)
@@ -196,6 +203,7 @@ CHECKERS: dict[str, Checker] = {
     "float": lambda c, k, v, ln, x: _number(c, k, v, ln, x),
     "int": lambda c, k, v, ln, x: _number(c, k, v, ln, x, integer=True),
     "vec3": lambda c, k, v, ln, x: _vec3(c, k, v, ln),
+    "pair": _pair,
     "point": _point,
     "points": _points,
     "range": _range,

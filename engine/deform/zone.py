@@ -15,8 +15,9 @@ from typing import Any
 
 import numpy as np
 
-from engine.core.numeric import smoothstep
+from engine.core.numeric import slide, smoothstep
 from engine.core.schema import Field
+from engine.deform.basis import BLEND, Basis
 from engine.deform.registry import BuildContext, Inside
 
 ZONE_FIELDS = {
@@ -44,8 +45,9 @@ def depth_mask(coords: np.ndarray, corners: np.ndarray, pad: float) -> np.ndarra
     return (coords[:, 2] >= lo) & (coords[:, 2] <= hi)
 
 
-def zone_corners(params: dict[str, Any], ctx: BuildContext, count: int, shape: str) -> np.ndarray:
-    """The zone's ``count`` corners in the scene frame, from ``corners`` or a flat OBJ ``object``."""
+def zone_corners(params: dict[str, Any], ctx: BuildContext, count: int | None, shape: str) -> np.ndarray:
+    """The zone's ``count`` corners (None: 3 or more) in the scene frame, from ``corners`` or a flat OBJ
+    ``object``."""
     line = params["__line__"]
     if (params["corners"] is None) == (params["object"] is None):
         raise ctx.fail("a zone needs exactly one of 'corners' or 'object'", line)
@@ -58,8 +60,8 @@ def zone_corners(params: dict[str, Any], ctx: BuildContext, count: int, shape: s
         if name not in ctx.zone_objects:
             raise ctx.fail(f"the OBJ has no object '{name}' to use as zone corners", where)
         pts = ctx.zone_objects[name]
-    if len(pts) != count:
-        raise ctx.fail(f"a {shape} zone needs {count} corners, got {len(pts)}", where)
+    if (len(pts) != count) if count is not None else len(pts) < 3:
+        raise ctx.fail(f"a {shape} zone needs {count or '3 or more'} corners, got {len(pts)}", where)
     frame_pts = ctx.to_frame(pts)
     flat = triangle_area(frame_pts) if count == 3 else box_area(frame_pts)
     if flat <= (1e-6 * ctx.mesh.size) ** 2:
@@ -96,3 +98,28 @@ def box_outline(corners: np.ndarray) -> np.ndarray:
     (x0, y0), (x1, y1) = corners[:, :2].min(axis=0), corners[:, :2].max(axis=0)
     z = corners[:, 2].mean()
     return np.array([[x0, y0, z], [x1, y0, z], [x1, y1, z], [x0, y1, z]])
+
+
+# What the free-form zones (ellipse, polygon) share: a weight inside the shape, falling to 0 at its rim, moving
+# the skin along one direction.
+MOTION_FIELDS = {
+    "direction": Field("vec3", "where the skin moves at contraction 1, in the scene frame (x right, y up, z front)",
+                       default=(0.0, 1.0, 0.0)),
+    "amount": Field("float", "how far it moves at weight 1 and contraction 1, mesh units (default: a quarter of "
+                    "the zone's height)"),
+    "slide": Field("bool", "keep the motion tangent to the skin", default=True),
+}
+
+
+def motion_basis(params: dict[str, Any], ctx: BuildContext, index: np.ndarray, weight: np.ndarray,
+                 height: float) -> Basis:
+    """A BLEND basis moving each selected position by weight × amount along ``direction``."""
+    direction = np.asarray(params["direction"], dtype=np.float64)
+    norm = float(np.linalg.norm(direction))
+    if norm < 1e-12:
+        raise ctx.fail("'direction' must not be zero", params["__lines__"].get("direction", params["__line__"]))
+    amount = params["amount"] if params["amount"] is not None else 0.25 * height
+    delta = ctx.from_frame(weight[:, None] * (amount / norm) * direction[None, :])
+    if params["slide"]:
+        delta = slide(delta, ctx.mesh.normals[index])
+    return Basis.linear(index, delta, BLEND)

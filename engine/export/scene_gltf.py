@@ -30,7 +30,6 @@ from engine.scene.build import Scene
 from engine.scene.spec import UNIT_METRES, SceneSpec
 
 
-
 def contractions_for(spec: SceneSpec, values: Mapping[str, float]) -> np.ndarray:
     """Contraction vector (deformer order) from name → value, clamped to each range like the editor does."""
     out = np.zeros(len(spec.deformers))
