@@ -50,9 +50,9 @@ zones:
     shape: triangle
     root: 0
     corners:
-      - {at: lip_corner_R, offset: [1.7, 0.0, 3.0]}
-      - {at: lip_corner_R, offset: [-2.0, 2.0, -3.0]}
-      - {at: lip_corner_R, offset: [-2.0, -2.0, -3.0]}
+      - {at: lip_corner_R, offset: [1.703, -0.0976, 2.988]}
+      - {at: lip_corner_R, offset: [-1.997, 1.9024, -3.012]}
+      - {at: lip_corner_R, offset: [-1.997, -2.0976, -3.012]}
     keys: {increase: R, decrease: F}
     range: [-0.3, 0.3]
     rate: 0.6
@@ -60,9 +60,9 @@ zones:
     shape: triangle
     root: 0
     corners:
-      - {at: lip_corner_L, offset: [-1.7, 0.0, 3.0]}
-      - {at: lip_corner_L, offset: [2.0, 2.0, -3.0]}
-      - {at: lip_corner_L, offset: [2.0, -2.0, -3.0]}
+      - {at: lip_corner_L, offset: [-1.703, -0.0976, 2.988]}
+      - {at: lip_corner_L, offset: [1.997, 1.9024, -3.012]}
+      - {at: lip_corner_L, offset: [1.997, -2.0976, -3.012]}
     keys: {increase: T, decrease: G}
     range: [-0.3, 0.3]
     rate: 0.6
@@ -215,7 +215,7 @@ muscles:
   - name: zygomatic_major_R
     type: linear
     attachment: {at: zygomatic_origin_R, offset: [-1.9025, 3.4033, -3.3815]}
-    insertion: {at: lip_corner_R, offset: [-0.71, 0.49, -1.39]}
+    insertion: {at: lip_corner_R, offset: [-0.707, 0.3924, -1.402]}
     angle: 26.1
     strength: 0.19
     falloff_end: 13
@@ -223,43 +223,43 @@ muscles:
   - name: zygomatic_major_L
     type: linear
     attachment: {at: zygomatic_origin_L, offset: [1.9025, 3.4033, -3.3815]}
-    insertion: {at: lip_corner_L, offset: [0.71, 0.49, -1.39]}
+    insertion: {at: lip_corner_L, offset: [0.707, 0.3924, -1.402]}
     angle: 26.1
     strength: 0.19
     falloff_end: 13
     edge: smooth
   - name: buccinator_R
     type: linear
-    attachment: {at: lip_corner_R, offset: [-0.81, 2.04, -3.48]}
-    insertion: {at: lip_corner_R, offset: [-0.04, -0.62, -0.18]}
+    attachment: {at: lip_corner_R, offset: [-0.807, 1.9424, -3.492]}
+    insertion: {at: lip_corner_R, offset: [-0.037, -0.7176, -0.192]}
     angle: 24.97
     strength: 0.19
     edge: smooth
   - name: buccinator_L
     type: linear
-    attachment: {at: lip_corner_L, offset: [0.81, 2.04, -3.48]}
-    insertion: {at: lip_corner_L, offset: [0.04, -0.62, -0.18]}
+    attachment: {at: lip_corner_L, offset: [0.807, 1.9424, -3.492]}
+    insertion: {at: lip_corner_L, offset: [0.037, -0.7176, -0.192]}
     angle: 24.97
     strength: 0.19
     edge: smooth
   - name: risorius_R
     type: linear
-    attachment: {at: lip_corner_R, offset: [-5.2, -1.39, -4.49]}
-    insertion: {at: lip_corner_R, offset: [-0.3, -0.17, -0.86]}
+    attachment: {at: lip_corner_R, offset: [-5.197, -1.4876, -4.502]}
+    insertion: {at: lip_corner_R, offset: [-0.297, -0.2676, -0.872]}
     angle: 19.9
     strength: 0.14
     edge: smooth
   - name: risorius_L
     type: linear
-    attachment: {at: lip_corner_L, offset: [5.2, -1.39, -4.49]}
-    insertion: {at: lip_corner_L, offset: [0.3, -0.17, -0.86]}
+    attachment: {at: lip_corner_L, offset: [5.197, -1.4876, -4.502]}
+    insertion: {at: lip_corner_L, offset: [0.297, -0.2676, -0.872]}
     angle: 19.9
     strength: 0.14
     edge: smooth
   - name: depressor_anguli_R
     type: linear
     attachment: {at: chin, offset: [-5.3, -1.5251, -1.8308]}
-    insertion: {at: lip_corner_R, offset: [-0.59, -0, -0.25]}
+    insertion: {at: lip_corner_R, offset: [-0.587, -0.0976, -0.262]}
     angle: 16.27
     strength: 0.07
     slide: true
@@ -267,7 +267,7 @@ muscles:
   - name: depressor_anguli_L
     type: linear
     attachment: {at: chin, offset: [5.3, -1.5251, -1.8308]}
-    insertion: {at: lip_corner_L, offset: [0.59, -0, -0.25]}
+    insertion: {at: lip_corner_L, offset: [0.587, -0.0976, -0.262]}
     angle: 16.27
     strength: 0.07
     slide: true
@@ -396,7 +396,7 @@ muscles:
     fade: [40, 75]
     upper: upper_lip_center
     lower: lower_lip_center
-    corner: lip_corner_R
+    corner: {at: lip_corner_R, offset: [0.003, -0.0976, -0.012]}
   - name: gaze_yaw_R
     type: gaze
     objects: [eye_R]

@@ -129,13 +129,17 @@ action_units:
     name: eyes down
     muscles: {gaze_pitch_R: -1.0, gaze_pitch_L: -1.0}
 
-# Presets: thesis table 1.2 for the first five, tuned against its chapter 1.2.1 descriptions and the renders in
-# docs/images; disgust and contempt from the same chapter (asymmetric raised upper lip; one-sided smile).
+# Presets: thesis table 1.2 for the first five, tuned against its chapter 1.2.1 descriptions, disgust and contempt
+# from the same chapter (asymmetric raised upper lip; one-sided smile); re-tuned side by side with ICT-FaceKit's
+# artist ARKit shapes driven by the same recipe (python -m benchmarks.arkit_sheet) and on the default, MakeHuman and
+# auto-rigged heads. Muscles clamp at 1, so AU4 1.4 raises only the procerus past AU4 1.0. Our AU25/AU26 drop the
+# lip corners more than ARKit's jawOpen does: surprise narrows the open mouth with a little AU18, and joy parts the
+# lips with AU25 and AU10 (no AU26), which kept the lower lip from sagging into a grimace.
 expressions:
-  surprise: {AU1: 1.0, AU2: 1.0, AU5: 1.0, AU26: 0.6, AU25: 0.6, AU16: 0.2, AU20: 0.1, AU15: 0.1}
+  surprise: {AU1: 1.0, AU2: 1.0, AU5: 1.0, AU26: 0.6, AU25: 0.2, AU18: 0.3}
   fear: {AU1: 1.0, AU2: 0.5, AU4: 0.3, AU5: 1.0, AU20: 1.0, AU25: 0.6, AU26: 0.15, AU15: 0.2}
-  anger: {AU4: 1.0, AU7: 0.6, AU5: 0.3, AU9: 0.3, AU10: 0.5, AU23: 0.6, AU17: 0.4, AU20: 0.2, AU26: 0.1}
-  joy: {AU6: 0.6, AU12: 1.0, AU25: 0.4, AU26: 0.15, AU14: 0.2, AU1: 0.1}
-  sadness: {AU1: 1.0, AU4: 0.6, AU15: 1.0, AU17: 0.6, AU41: 0.3, AU23: 0.2}
-  disgust: {AU9: 0.6, AU10: 0.4, AU10R: 0.3, AU4: 0.4, AU15: 0.3, AU16: 0.2, AU17: 0.5, AU25: 0.2}
+  anger: {AU4: 1.4, AU7: 1.0, AU5: 0.2, AU9: 0.3, AU10: 0.3, AU23: 0.5, AU24: 0.4, AU17: 0.3}
+  joy: {AU6: 1.0, AU12: 1.0, AU10: 0.25, AU25: 0.3}
+  sadness: {AU1: 1.0, AU4: 0.5, AU15: 1.0, AU17: 0.4, AU16: 0.2, AU20: 0.2, AU41: 0.25}
+  disgust: {AU9: 0.6, AU10: 0.5, AU10R: 0.3, AU4: 0.4, AU15: 0.4, AU16: 0.5, AU25: 0.5, AU26: 0.1}
   contempt: {AU12R: 0.6, AU14R: 1.0, AU2R: 0.2}

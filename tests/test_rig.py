@@ -73,7 +73,9 @@ def test_landmarks_of_a_scan_without_ground_truth_are_plausible(rigged):
     middle = marks["nose_tip"][0]  # the scan's head sits 0.1 units left of its shoulders' centre
     for name in ("eye_{}_outer", "eye_{}_inner", "lip_corner_{}", "brow_{}_outer", "brow_{}_inner"):
         right, left = marks[name.format("R")], marks[name.format("L")]
-        assert abs(0.5 * (right[0] + left[0]) - middle) < 0.03 * eyes, name
+        # the brows come from the scan's texture, and a real person's brow hair is not symmetric to the mm
+        limit = 0.05 if name.startswith("brow") else 0.03
+        assert abs(0.5 * (right[0] + left[0]) - middle) < limit * eyes, name
         assert abs(right[1] - left[1]) < 0.05 * eyes, name
         assert right[0] < left[0], f"{name}: R is the person's right (-x)"
     heights = [marks[k][1] for k in ("brow_R_inner", "eye_R_inner", "nose_tip", "lip_corner_R", "chin")]

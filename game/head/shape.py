@@ -22,6 +22,9 @@ Vec = tuple[float, float, float]
 RAY_CENTRE = np.array([0.0, -1.5, -0.5])
 # z of the forehead's front at the widest part of the cranium (the skull is placed from it)
 SKULL_FRONT = 9.6
+# the lip line curves up toward the mouth corners by this much per cm² (at the default half width): a straight
+# line with corner pockets read as corners turned down, i.e. a sad neutral face
+LIP_UPTURN = 0.018
 # The ears are separate parts set into the skull (see HeadField.ear): tilt of the ear back from vertical, and
 # the shear that makes its back rim stand away from the head (cm per cm toward the back)
 EAR_TILT = np.radians(14.0)
@@ -106,7 +109,9 @@ class HeadField:
     def _bend(self, pts: Array) -> Array:
         """Lip space: z bent back toward the mouth corners so the lips follow the teeth arch."""
         hw = self.a.mouth_half_width
-        return np.column_stack([pts[:, 0], pts[:, 1], pts[:, 2] + 0.16 * pts[:, 0] ** 2 * (2.5 / hw) ** 2])
+        k = (2.5 / hw) ** 2
+        return np.column_stack([pts[:, 0], pts[:, 1] - LIP_UPTURN * pts[:, 0] ** 2 * k,
+                                pts[:, 2] + 0.16 * pts[:, 0] ** 2 * k])
 
     def lips(self, pts: Array) -> tuple[Array, Array]:
         """Distances to the upper and lower lip bodies (the texture paints the vermilion from these)."""

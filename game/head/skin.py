@@ -22,7 +22,7 @@ from scipy.spatial import ConvexHull
 
 from game.head.params import HeadParams
 from game.head.raycast import bisect_outward, trace_inward
-from game.head.shape import RAY_CENTRE, Anatomy, HeadField
+from game.head.shape import LIP_UPTURN, RAY_CENTRE, Anatomy, HeadField
 
 Array = np.ndarray
 
@@ -117,10 +117,10 @@ def lid_margin(an: Anatomy, c: Array, s: Array) -> tuple[float, Array]:
     corner sits `canthal_tilt` higher than the inner one (the texture paints the lash line along it)."""
     p = an.p
     half_w = 1.28 * an.eye_radius / 1.2
-    up = 0.41 * p.eye_opening  # the upper lid covers the top of the iris, as in a relaxed gaze
+    up = 0.41 * p.eye_opening  # the upper lid covers the top of the iris a little, as in a relaxed gaze
     down = 0.4 * p.eye_opening
     h = np.where(
-        s > 0, up * s * np.abs(s) ** 0.35 * (1.0 - 0.12 * c), down * s * np.abs(s) ** 0.6 * (1.0 + 0.1 * c)
+        s > 0, up * s * np.abs(s) ** 0.35 * (1.0 - 0.06 * c), down * s * np.abs(s) ** 0.6 * (1.0 + 0.1 * c)
     )
     return half_w, h + 0.5 * p.canthal_tilt * c + 0.03
 
@@ -152,7 +152,8 @@ def _mouth_spec(an: Anatomy, n: int) -> _RingSpec:
     zp = mz + 0.4
     centre = _to_plane(np.array([[0.0, my, mz]]), zp)[0]
     cx = CORNER_FRACTION * hw
-    corner = _to_plane(np.array([[cx, my + 0.05, mz - 0.16 * cx**2 * (2.5 / hw) ** 2 - 0.05]]), zp)[0]
+    k = (2.5 / hw) ** 2
+    corner = _to_plane(np.array([[cx, my + 0.05 + LIP_UPTURN * cx**2 * k, mz - 0.16 * cx**2 * k - 0.05]]), zp)[0]
     a0 = corner[0] - centre[0]
     bend = (corner[1] - centre[1]) / a0**2
     lf = an.p.lower_face

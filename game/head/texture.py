@@ -111,7 +111,9 @@ def skin_textures(
     # brows: a tapered arch above each eye, with stroke-like streaks
     bx = mirror[..., 0]
     s = np.clip((bx - (ex - 1.9)) / 3.9, 0.0, 1.0)
-    brow_y = 1.75 + 0.45 * np.sin(np.pi * np.clip(s * 0.9 + 0.1, 0, 1)) - 0.35 * s * s
+    # the arch peaks lateral of the pupil (s ≈ 0.6) and the inner end sits below it: an arch peaking over the
+    # inner half, sloping down to a low tail, reads as the raised inner brows of sadness
+    brow_y = 1.8 - 0.3 * s + 0.45 * np.sin(np.pi * s**1.7)
     thick = 0.5 - 0.28 * s
     # soft edges (0.3 cm feather) and density falling off toward the tail: no painted outline
     inside = np.clip((thick - np.abs(P[..., 1] - brow_y)) / 0.3 + 0.5, 0.0, 1.0) ** 1.5
