@@ -300,7 +300,7 @@ muscles:
     margin: 32.25
     hold: 10.91
     reach: 17.16
-    shell: 1.39
+    shell: 2.0  # the visible upper lid lies 1.1-1.6 radii from the eye centre: 1.39 left it behind
     objects: [skin]
   - name: lid_upper_L
     type: eyelid
@@ -312,7 +312,7 @@ muscles:
     margin: 32.25
     hold: 10.91
     reach: 17.16
-    shell: 1.39
+    shell: 2.0  # the visible upper lid lies 1.1-1.6 radii from the eye centre: 1.39 left it behind
     objects: [skin]
   - name: lid_lower_R
     type: eyelid
