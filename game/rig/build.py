@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import math
 import re
-from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -14,7 +13,18 @@ import numpy as np
 from engine.core.errors import MimikaError, UsageError
 from engine.scene.spec import load_landmarks
 from game.rig import standard
-from game.rig.locate import Head, Template, eye_parts, load_head, load_template, locate, nose_tip, skin_parts
+from game.rig.locate import (
+    Head,
+    Progress,
+    Template,
+    eye_parts,
+    front_view,
+    load_head,
+    load_template,
+    locate,
+    nose_tip,
+    skin_parts,
+)
 from game.rig.orient import Fit, fits
 from game.rig.write import Parts, Rig, zones
 
@@ -22,7 +32,6 @@ UNITS = {"mm": 10.0, "cm": 1.0, "dm": 0.1, "m": 0.01}  # OBJ units per centimetr
 FACE_COST = 0.8  # template cm²: a midline profile further than this from a face's is not a face
 FACE_FIT = 0.6  # correlation of the registered front views below which the front is not a face
 TEMPLATE_CAMERA = 59.0  # cm from the target: the bundled scene's view of its head
-Progress = Callable[[str], None]
 # every landmarks file has these (R = the person's right), whatever the rig uses
 MINIMUM = ("eye_R_outer", "eye_R_inner", "eye_L_inner", "eye_L_outer", "lip_corner_R", "lip_corner_L", "nose_tip",
            "brow_R_outer", "brow_R_inner", "brow_L_inner", "brow_L_outer", "nose_bridge")
@@ -45,7 +54,7 @@ def choose_axes(head: Head, template: Template, up: str | None, front: str | Non
         raise MimikaError("found no face: no way of turning this mesh gives a midline profile with a forehead, "
                           "nose, lips and chin" + (f" (closest misfit {best.cost:.2f} cm², a face is below "
                                                    f"{FACE_COST})" if best and math.isfinite(best.cost) else ""),
-                          str(head_path(head)))
+                          str(head.obj.path))
     wanted = [f for f in every if (up is None or f.up == up) and (front is None or f.front == front)]
     chosen = wanted[0] if wanted else best
     if chosen is not best and chosen.cost > 2.0 * best.cost and chosen.cost > 0.5 * FACE_COST:
@@ -56,10 +65,6 @@ def choose_axes(head: Head, template: Template, up: str | None, front: str | Non
     how = "given" if up and front else "detected"
     progress(f"axes {how}: up {chosen.up}, front {chosen.front}")
     return chosen
-
-
-def head_path(head: Head) -> Path:
-    return head.obj.path
 
 
 def choose_units(scale: float, units: str | None, progress: Progress) -> str | None:
@@ -126,8 +131,6 @@ def rig_head(obj_path: Path, up: str | None, front: str | None, units: str | Non
         ref = template.landmarks
         scale = float(np.linalg.norm(marks["eye_R_outer"] - marks["eye_L_outer"])
                       / np.linalg.norm(ref["eye_R_outer"] - ref["eye_L_outer"]))
-        from game.rig.locate import front_view
-
         view = front_view(head, nose_tip(head), scale)
         progress(f"landmarks read from {landmarks_path.name}")
     else:

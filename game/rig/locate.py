@@ -17,7 +17,7 @@ from engine.geometry.mesh import MeshData, build_mesh, frame_matrix
 from engine.geometry.objfile import ObjData, read_obj
 from game import ROOT
 from game.rig.heightmap import HeightMap, render
-from game.rig.register import demons, relief
+from game.rig.register import demons, filled, relief
 
 Array = np.ndarray
 TEMPLATE_OBJ = ROOT / "data" / "head" / "head.obj"
@@ -317,7 +317,7 @@ def refine_mouth(head: Head, located: Located, hole: Array, skin_view: HeightMap
 
     right, left = xy_of("lip_corner_R"), xy_of("lip_corner_L")
     middle = 0.5 * (xy_of("upper_lip_center") + xy_of("lower_lip_center"))
-    depth = ndimage.gaussian_filter(filled_depth(skin_view.depth), 0.5)
+    depth = ndimage.gaussian_filter(filled(skin_view.depth), 0.5)
     k = max(int(round(0.25 / view.step)), 1)
     crease = 0.5 * (np.roll(depth, k, axis=0) + np.roll(depth, -k, axis=0)) - depth
     crease = np.minimum(crease, OPEN_CREASE)  # a deep slit and an open one count alike
@@ -368,12 +368,6 @@ def refine_mouth(head: Head, located: Located, hole: Array, skin_view: HeightMap
     marks["lip_corner_R"], marks["lip_corner_L"] = on_skin(ends[0]), on_skin(ends[1])
     marks["mouth_center"] = on_skin(mid)
     return True
-
-
-def filled_depth(depth: Array) -> Array:
-    from game.rig.register import filled
-
-    return filled(depth)
 
 
 def front_texture(head: Head, view: HeightMap) -> Array | None:
