@@ -20,6 +20,7 @@ from PIL import Image
 
 from engine.core.errors import UsageError
 from engine.core.yamlio import atomic_write_bytes
+from engine.ecs.app import App, System
 from engine.face.animation import Timeline
 from game.options import check_output, check_pattern, parse_number
 
@@ -168,3 +169,25 @@ def render_command_clip(app, args, size: tuple[int, int], base_pose: Callable[[]
     fps = (parse_number(args.fps, "--fps", 1, 120) if args.fps is not None
            else timeline.fps if timeline is not None else 30.0)
     return render_clip(app, Shot(timeline, fps, args.turntable), args.out, size, args.samples, base_pose)
+
+
+class TimelinePlayer(System):
+    """Plays a timeline in a running app, looping (``mimika edit --animate``): every frame sets the contractions
+    the timeline animates; keys and presets still drive the rest."""
+
+    name = "timeline"
+    after = ("input",)
+    before = ("selection",)
+
+    def __init__(self, timeline: Timeline) -> None:
+        self.timeline = timeline
+        self.t = 0.0
+
+    def update(self, app: App, dt: float) -> None:
+        from engine.ecs.world import set_contraction
+
+        self.t += dt
+        length = self.timeline.duration
+        for name, value in self.timeline.sample(self.t % length if length > 0 else 0.0).items():
+            set_contraction(name, value)
+

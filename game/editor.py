@@ -16,6 +16,7 @@ from engine.ecs.plugins import add_plugins
 from engine.ecs.reload import ReloadStatus, SceneWatcher
 from engine.ecs.runtime import make_app
 from engine.ecs.world import apply_face, camera, contraction, deformers, reset
+from engine.face.animation import Timeline
 from engine.face.facs import EXPRESSION_PREFIX
 from engine.face.save import save_expression
 from engine.geometry.camera import OrbitCamera
@@ -26,11 +27,15 @@ from game.options import View
 
 def run_editor(scene: Scene, width: int, height: int, screenshot_dir: Path, frames: int = 0,
                trust: bool = False, plugins: bool = True, faces_file: Path = Path("expressions.yaml"),
-               view: View | None = None) -> int:
+               view: View | None = None, timeline: Timeline | None = None) -> int:
     from engine.gl.context import use_headless
 
     use_headless(False)  # before anything imports pyglet.gl: a real window (GLX)
     editor = Editor(scene, width, height, screenshot_dir, frames, trust, plugins, faces_file)
+    if timeline is not None:
+        from game.animate import TimelinePlayer
+
+        editor.app.add_system(TimelinePlayer(timeline))
     if view is not None:
         view.apply(camera())
     return editor.run()
@@ -231,7 +236,8 @@ class Editor:
         if self.frame - first < 10:  # too short a run to leave the start-up out
             first, since = 0, start
         frames, elapsed = self.frame - first, end - since
-        print(f"frames: {self.frame}, mean fps: {frames / elapsed if elapsed > 0 else 0.0:.1f}")
+        # frames per second after start-up (shader compiles, first uploads), when the run is long enough
+        print(f"{self.frame} frames, {end - start:.2f} s, {frames / elapsed if elapsed > 0 else 0.0:.1f} fps")
         return 0
 
 

@@ -121,7 +121,7 @@ def test_zone_shape_tutorial_installed_as_a_package_works_everywhere(tmp_path, d
 
     edit = mimika("edit", "scene.yaml", "--frames", "20", "--no-plugins", "--size", "320x240",
                   display_name=display)
-    assert "no overlay" not in edit.stderr and "frames: 20" in edit.stdout
+    assert "no overlay" not in edit.stderr and "20 frames, " in edit.stdout
 
 
 def test_free_form_zone_example_loads(tmp_path):

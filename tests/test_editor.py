@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import contextlib
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -132,7 +133,7 @@ def test_editor_keys_mouse_screenshots_and_quit(display, tmp_path):
         out, err = quit_editor(display, proc)
     assert proc.returncode == 0, err
     assert "Traceback" not in err
-    assert "mean fps" in out
+    assert re.search(r"^\d+ frames, \d+\.\d+ s, \d+\.\d fps$", out, flags=re.M), out
     assert len(list(shots.glob("*.jpg"))) == 5
     assert "face_" in faces.read_text() and "expressions:" in faces.read_text()
 
@@ -171,3 +172,28 @@ def test_editing_the_yaml_of_a_running_editor_adds_a_zone(display, tmp_path):
         assert changed[0].min() > 140, "only the chin area (below the eyes) may change"
         out, err = quit_editor(display, proc)
     assert "scene reloaded: chin" in err
+
+
+def test_edit_animate_plays_a_timeline_in_the_window(display, tmp_path):
+    """`mimika edit --animate`: the window shows the timeline's face (here joy, held from t = 0), looping."""
+    timeline = tmp_path / "joy.yaml"
+    timeline.write_text("keys:\n  - {time: 0, face: {joy: 1.0}}\n  - {time: 1, face: {joy: 1.0}}\n")
+    shots = {}
+    for name, extra in (("still", []), ("animated", ["--animate", str(timeline)])):
+        folder = tmp_path / name
+        with editor_process(display, "--size", "320x320", "--screenshots", str(folder), "--no-plugins",
+                            *extra) as proc:
+            window = wait_for(lambda: xdo(display, "search", "--onlyvisible", "--name", "mimika").split(), 60,
+                              "the editor window", proc)[0]
+            xdo(display, "windowfocus", window)
+            xdo(display, "key", "h")  # hide the HUD: only the face is compared
+            time.sleep(1.0)
+            xdo(display, "key", "p")
+            files = wait_for(lambda folder=folder: sorted(folder.glob("*.jpg")), 60, "the screenshot", proc)
+            time.sleep(0.3)
+            shots[name] = np.asarray(Image.open(files[-1])).astype(np.int16)
+            out, err = quit_editor(display, proc)
+        assert proc.returncode == 0 and "Traceback" not in err, err
+    changed = np.abs(shots["animated"] - shots["still"]).max(axis=2) > 25
+    rows = np.nonzero(changed.any(axis=1))[0]
+    assert changed.sum() > 50 and rows.mean() > 160, "the animated face smiles (the lower half changes)"

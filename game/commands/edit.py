@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from engine.core.errors import UsageError
 from game import DEFAULT_SCENE
 from game.options import add_view_options, load_scene_reporting, parse_size, parse_view
 
@@ -17,6 +18,7 @@ def add_parser(sub: argparse._SubParsersAction, common: argparse.ArgumentParser,
     edit.add_argument("--screenshots", default="screenshots", help="folder for P screenshots")
     edit.add_argument("--faces", default="expressions.yaml", help="YAML file F5 saves faces into")
     add_view_options(edit)
+    edit.add_argument("--animate", metavar="TIMELINE.yaml", help="play a key-frame timeline in the window, looping")
     edit.add_argument("--frames", type=int, default=0, help=argparse.SUPPRESS)  # tests: quit after N frames
     edit.set_defaults(func=run)
 
@@ -27,7 +29,15 @@ def run(args: argparse.Namespace) -> int:
     width, height = parse_size(args.size)
     scene = load_scene_reporting(args.scene, reserved())
     view = parse_view(args, scene)
+    timeline = None
+    if args.animate is not None:
+        if not Path(args.animate).is_file():
+            raise UsageError(f"file '{args.animate}' not found", "--animate")
+        from engine.face.animation import Timeline
+
+        timeline = Timeline.load(args.animate, scene.spec.facs)
     from game.editor import run_editor
 
     return run_editor(scene, width, height, Path(args.screenshots), frames=args.frames, trust=args.trust,
-                      plugins=not args.no_plugins, faces_file=Path(args.faces), view=view)
+                      plugins=not args.no_plugins, faces_file=Path(args.faces), view=view,
+                      timeline=timeline)
