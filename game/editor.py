@@ -1,4 +1,4 @@
-"""The editor window: the scene's systems drive a pyglet window; keys contract the face, the mouse moves the
+"""The editor window: the scene's systems drive a window (engine.gl.window); keys contract the face, the mouse moves the
 camera, P saves a screenshot rendered offscreen at the window's size, the scene file reloads on save."""
 
 from __future__ import annotations
@@ -44,14 +44,12 @@ def run_editor(scene: Scene, width: int, height: int, screenshot_dir: Path, fram
 class Editor:
     def __init__(self, scene: Scene, width: int, height: int, screenshot_dir: Path, frames: int,
                  trust: bool = False, plugins: bool = True, faces_file: Path = Path("expressions.yaml")) -> None:
-        import pyglet
-        from pyglet.window import key, mouse
-
+        from engine.gl import window as win
         from engine.gl.context import create_window
         from engine.gl.systems import add_gl_systems
         from game.hud import Hud
 
-        self.pyglet, self.key, self.mouse = pyglet, key, mouse
+        self.win = win
         self.window = create_window(width, height, caption=f"mimika — {scene.spec.path.name}", samples=0)
         self.app = make_app(scene)
         add_gl_systems(self.app)
@@ -79,8 +77,6 @@ class Editor:
 
     # -- frame -----------------------------------------------------------------------------------------------
     def on_draw(self) -> None:
-        from pyglet import gl
-
         now = time.perf_counter()
         dt = min(now - self.last, 0.25)  # a stall (window drag, breakpoint) must not jump the face
         self.last = now
@@ -88,15 +84,13 @@ class Editor:
         if now - self.fps_shown_at > 0.5:  # the HUD relayouts its text on change: not every frame for a digit
             self.fps_shown, self.fps_shown_at = self.fps, now
         self.viewport.width, self.viewport.height = self.window.get_framebuffer_size()
-        gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, 0)
-        gl.glViewport(0, 0, self.viewport.width, self.viewport.height)
+        self.win.target_window(self.viewport.width, self.viewport.height)
         self.app.step(dt)
         self.events.pressed.clear()
         if self.want_screenshot:
             self.want_screenshot = False
             self._screenshot()
-        gl.glViewport(0, 0, self.viewport.width, self.viewport.height)
-        gl.glDisable(gl.GL_DEPTH_TEST)
+        self.win.overlay_pass(self.viewport.width, self.viewport.height)
         from game.hud import hud_lines
 
         items = [(d.spec, contraction(d.spec.name).value) for d in deformers()]
@@ -113,8 +107,7 @@ class Editor:
             self._close_soon()
 
     def _close_soon(self) -> None:
-        # Closing inside an event handler would change pyglet's window set while it iterates over it.
-        self.pyglet.clock.schedule_once(lambda _dt: self.window.close(), 0)
+        self.win.close_soon(self.window)
 
     def _screenshot(self) -> None:
         from engine.gl.offscreen import render_offscreen
@@ -129,8 +122,7 @@ class Editor:
 
     # -- keyboard --------------------------------------------------------------------------------------------
     def _name(self, symbol: int) -> str:
-        name = self.key.symbol_string(symbol)
-        return name[1:] if name.startswith("_") and name[1:].isdigit() else name
+        return self.win.key_name(symbol)
 
     def on_key_press(self, symbol: int, modifiers: int):
         name = self._name(symbol)
@@ -168,9 +160,9 @@ class Editor:
                 self._apply_preset(self.last_preset)
         elif name == "F5":
             self._save_face()
-        elif symbol == self.key.ESCAPE:
+        elif symbol == self.win.ESCAPE:
             self._close_soon()
-        return self.pyglet.event.EVENT_HANDLED
+        return self.win.EVENT_HANDLED
 
     def _frame_in_use(self) -> None:
         name = self.settings.highlight
@@ -207,7 +199,7 @@ class Editor:
 
     def on_key_release(self, symbol: int, modifiers: int):
         self.keys.held.discard(self._name(symbol))
-        return self.pyglet.event.EVENT_HANDLED
+        return self.win.EVENT_HANDLED
 
     def on_deactivate(self) -> None:
         self.keys.held.clear()  # a key released while another window had focus must not stay held
@@ -215,11 +207,11 @@ class Editor:
     # -- mouse -----------------------------------------------------------------------------------------------
     def on_mouse_drag(self, x: int, y: int, dx: int, dy: int, buttons: int, modifiers: int) -> None:
         cam = camera()
-        if buttons & self.mouse.LEFT:
+        if buttons & self.win.LEFT:
             cam.rotate(dx, dy)
-        elif buttons & self.mouse.RIGHT:
+        elif buttons & self.win.RIGHT:
             cam.zoom(dy / 20.0)
-        elif buttons & self.mouse.MIDDLE:
+        elif buttons & self.win.MIDDLE:
             cam.pan(dx, dy, self.window.height)
 
     def on_mouse_scroll(self, x: int, y: int, scroll_x: float, scroll_y: float) -> None:
@@ -230,7 +222,7 @@ class Editor:
 
     def run(self) -> int:
         start = time.perf_counter()
-        self.pyglet.app.run(1 / 60)
+        self.win.run(1 / 60)
         end = time.perf_counter()
         first, since = self.steady_since or (0, start)  # after the first 30 frames (shader JIT, first uploads)
         if self.frame - first < 10:  # too short a run to leave the start-up out

@@ -5,8 +5,6 @@ from __future__ import annotations
 
 import textwrap
 
-import pyglet
-
 from engine.ecs.components import RenderSettings
 from engine.scene.spec import DeformerSpec
 
@@ -67,27 +65,17 @@ def hud_lines(deformers: list[tuple[DeformerSpec, float]], fps: float, settings:
 
 
 class Hud:
-    def __init__(self, window: pyglet.window.Window) -> None:
-        self.window = window
+    """The HUD's lines in a text panel over the window; hidden with H."""
+
+    def __init__(self, window) -> None:
+        from engine.gl.window import TextPanel
+
+        self.panel = TextPanel(window)
         self.visible = True
-        self.batch = pyglet.graphics.Batch()
-        self.background = pyglet.shapes.Rectangle(8, 8, 10, 10, color=(12, 14, 18, 150), batch=self.batch)
-        self.label = pyglet.text.Label("", font_name=("DejaVu Sans Mono", "Monospace", "Courier New"),
-                                       font_size=9, multiline=True, width=400, x=16, y=0,
-                                       anchor_y="top", color=(235, 235, 235, 255), batch=self.batch)
-        self._text = ""
 
     def update(self, lines: list[str]) -> None:
-        text = "\n".join(lines)
-        if text != self._text:  # relayout only when something changed
-            self._text = text
-            self.label.text = text
-        height = self.window.height
-        self.label.y = height - 14
-        self.background.x, self.background.y = 8, height - 20 - self.label.content_height
-        self.background.width = min(self.label.content_width + 18, self.window.width - 16)
-        self.background.height = self.label.content_height + 12
+        self.panel.update(lines)
 
     def draw(self) -> None:
         if self.visible:
-            self.batch.draw()
+            self.panel.draw()

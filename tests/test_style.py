@@ -1,5 +1,5 @@
 """The code base stays ruff clean, and its structure stays what docs/architecture.md shows: engine layers that
-import only downward, no import cycles anywhere, pyglet only behind engine/gl (and the editor's window)."""
+import only downward, no import cycles anywhere, pyglet only behind engine/gl."""
 
 from __future__ import annotations
 
@@ -15,7 +15,6 @@ from tests.conftest import ROOT
 LAYERS: tuple[tuple[str, ...], ...] = (("core",), ("geometry",), ("deform",), ("face",), ("scene",), ("ecs",),
                                        ("gl", "export"))
 RANK = {name: rank for rank, names in enumerate(LAYERS) for name in names}
-WINDOW_MODULES = {"game.editor", "game.hud"}  # the editor's pyglet window and its text overlay
 
 
 def test_ruff_clean():
@@ -130,10 +129,10 @@ def test_engine_layers_import_only_downward():
     assert offenders == []
 
 
-def test_pyglet_stays_behind_engine_gl_and_the_window():
+def test_pyglet_stays_behind_engine_gl():
     offenders = []
     for name, path in modules().items():
-        if layer(name) == "gl" or name in WINDOW_MODULES:
+        if layer(name) == "gl":
             continue
         if re.search(r"^\s*(import pyglet|from pyglet)", path.read_text(encoding="utf-8"), flags=re.M):
             offenders.append(name)
