@@ -4,6 +4,7 @@ export, clear errors for meshes that are no head. The heads are read from ../sha
 from __future__ import annotations
 
 import os
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -225,3 +226,35 @@ def test_the_template_rigged_as_a_new_head_finds_its_own_landmarks(tmp_path):
     eyes = np.linalg.norm(np.subtract(truth["eye_R_outer"], truth["eye_L_outer"]))
     errors = {k: float(np.linalg.norm(np.subtract(found[k], truth[k])) / eyes) for k in REQUIRED[:7]}
     assert max(errors.values()) < 0.03, errors
+
+
+def test_a_head_turned_off_its_axes_is_straightened(tmp_path):
+    """ICT-FaceKit turned 10° about up and moved: the turn is found from the head's symmetry, and the landmarks
+    are as good as on the straight head (the scan of a real person is rarely aligned with the OBJ's axes)."""
+    import math
+
+    a = math.radians(10.0)
+    turn = np.array([[math.cos(a), 0.0, math.sin(a)], [0.0, 1.0, 0.0], [-math.sin(a), 0.0, math.cos(a)]])
+    shift = np.array([5.0, 100.0, -3.0])
+    obj, truth_file = HEADS["ict"]
+    lines = []
+    for line in obj.read_text().splitlines():
+        if line.startswith("v "):
+            p = np.array([float(x) for x in line.split()[1:4]]) @ turn.T + shift
+            line = f"v {p[0]:.5f} {p[1]:.5f} {p[2]:.5f}"
+        elif line.startswith("mtllib"):
+            line = f"mtllib {obj.with_name('ICTFaceModelMaterial.mtl')}"
+        lines.append(line)
+    turned = tmp_path / "turned.obj"
+    turned.write_text("\n".join(lines) + "\n")
+    result = mimika("rig", str(turned), cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    assert re.search(r"head turned -(9|10)\.\d° about up", result.stderr), result.stderr
+    found = yaml.safe_load((tmp_path / "turned_landmarks.yaml").read_text())
+    truth = yaml.safe_load(truth_file.read_text())
+    eyes = np.linalg.norm(np.subtract(truth["eye_R_outer"], truth["eye_L_outer"]))
+    errors = {k: float(np.linalg.norm(np.asarray(found[k]) - (np.asarray(truth[k]) @ turn.T + shift)) / eyes)
+              for k in LIMITS["ict"]}
+    too_far = {k: round(e, 3) for k, e in errors.items() if e > LIMITS["ict"][k]}
+    assert too_far == {}, errors
+    assert mimika("check", str(tmp_path / "turned.yaml"), cwd=tmp_path).returncode == 0

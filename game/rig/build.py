@@ -25,7 +25,7 @@ from game.rig.locate import (
     nose_tip,
     skin_parts,
 )
-from game.rig.orient import Fit, fits
+from game.rig.orient import Fit, fits, symmetry_turn, turn_matrix
 from game.rig.write import Parts, Rig, zones
 
 UNITS = {"mm": 10.0, "cm": 1.0, "dm": 0.1, "m": 0.01}  # OBJ units per centimetre
@@ -121,6 +121,10 @@ def rig_head(obj_path: Path, up: str | None, front: str | None, units: str | Non
     progress(f"read {obj_path.name}: {len(head.mesh.rest)} vertices, objects {', '.join(head.parts)}")
     fit = choose_axes(head, template, up, front, progress)
     head = head.turned(fit.up, fit.front)
+    yaw, roll = symmetry_turn(head)
+    if max(abs(yaw), abs(roll)) >= 1.0:  # smaller turns are within what the registration absorbs
+        head = head.rotated(turn_matrix(yaw, roll))
+        progress(f"head turned {yaw:+.1f}° about up, {roll:+.1f}° about front: the rig follows it")
     if landmarks_path is not None:
         marks: dict[str, Any] = {k: np.asarray(v, dtype=np.float64) if isinstance(v, tuple) else v
                                  for k, v in load_landmarks(landmarks_path, str(landmarks_path), 1).items()}

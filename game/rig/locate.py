@@ -49,6 +49,11 @@ class Head:
         frame = frame_matrix(up, front)
         return Head(self.obj, self.mesh, frame, self.mesh.rest @ frame.T, self.triangle_part, self.parts)
 
+    def rotated(self, turn: Array) -> Head:
+        """The same mesh seen in a frame turned by ``turn`` (a rotation of frame coordinates)."""
+        frame = turn @ self.frame
+        return Head(self.obj, self.mesh, frame, self.mesh.rest @ frame.T, self.triangle_part, self.parts)
+
 
 def load_head(path: Path | str | ObjData, up: str = "+y", front: str = "+z") -> Head:
     obj = path if isinstance(path, ObjData) else read_obj(path)

@@ -45,3 +45,44 @@ def fits(head: Head, template: Template, up: str | None = None, front: str | Non
         scale, cost = profile_fit(head.turned(u, f), template)
         out.append(Fit(u, f, scale, cost))
     return sorted(out, key=lambda fit: fit.cost)
+
+
+def mirror_misfit(points: np.ndarray, tree) -> float:
+    """Mean distance from the points mirrored in x = mean(x) to the nearest original point."""
+    mirrored = points.copy()
+    mirrored[:, 0] = 2.0 * points[:, 0].mean() - points[:, 0]
+    return float(tree.query(mirrored)[0].mean())
+
+
+def symmetry_turn(head: Head, limit: float = 20.0) -> tuple[float, float]:
+    """(yaw, roll) in degrees that make the head most mirror-symmetric about its middle plane: a scan is rarely
+    turned exactly along the OBJ's axes. Searched coarse to fine within ±``limit``."""
+    from scipy.spatial import cKDTree
+
+    used = head.coords[np.unique(head.mesh.triangles)]
+    rng = np.random.default_rng(0)
+    sample = used[rng.choice(len(used), min(len(used), 3000), replace=False)]
+    centre = sample.mean(axis=0)
+
+    def misfit(yaw: float, roll: float) -> float:
+        points = (sample - centre) @ turn_matrix(yaw, roll).T
+        return mirror_misfit(points, cKDTree(points))
+
+    best = (0.0, 0.0)
+    for step in (4.0, 1.0, 0.25):
+        span = limit if step == 4.0 else 4.0 * step
+        grid = np.arange(-span, span + 1e-9, step)
+        yaws = [best[0] + g for g in grid]
+        yaw = min(yaws, key=lambda y: misfit(y, best[1]))
+        rolls = [best[1] + g for g in grid]
+        roll = min(rolls, key=lambda r: misfit(yaw, r))
+        best = (yaw, roll)
+    return best
+
+
+def turn_matrix(yaw: float, roll: float) -> np.ndarray:
+    """Rotation of frame coordinates: ``yaw`` about up (y), then ``roll`` about front (z), degrees."""
+    a, b = np.radians(yaw), np.radians(roll)
+    about_up = np.array([[np.cos(a), 0.0, np.sin(a)], [0.0, 1.0, 0.0], [-np.sin(a), 0.0, np.cos(a)]])
+    about_front = np.array([[np.cos(b), -np.sin(b), 0.0], [np.sin(b), np.cos(b), 0.0], [0.0, 0.0, 1.0]])
+    return about_front @ about_up
