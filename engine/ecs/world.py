@@ -8,6 +8,7 @@ import esper
 import numpy as np
 
 from engine.core.errors import MimikaError, did_you_mean
+from engine.deform.basis import Basis
 from engine.ecs.app import App
 from engine.ecs.components import (
     DEFORMER_COMPONENTS,
@@ -26,6 +27,7 @@ from engine.ecs.components import (
 from engine.face.facs import Facs, Fail
 from engine.geometry.camera import OrbitCamera
 from engine.scene.build import Scene
+from engine.scene.spec import DeformerSpec
 
 
 def populate(app: App, scene: Scene) -> None:
@@ -48,7 +50,7 @@ def populate(app: App, scene: Scene) -> None:
                                            cam.fov)))
 
 
-def add_deformer(spec, slot: int, basis) -> int:
+def add_deformer(spec: DeformerSpec, slot: int, basis: Basis | None) -> int:
     """A deformer entity: its section's component, Input from its keys, Contraction at its initial value."""
     return esper.create_entity(component_for(spec)(spec, slot, basis, dirty=False),
                                Input(spec.increase, spec.decrease, spec.rate), Contraction(spec.value, *spec.range))

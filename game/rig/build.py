@@ -149,7 +149,7 @@ def rig_head(obj_path: Path, up: str | None, front: str | None, units: str | Non
     progress(f"skin {', '.join(parts.skin)}; eyes {', '.join(sum(parts.eyes.values(), [])) or 'none'}; "
              f"lids also {', '.join(p for p in parts.lids if p not in parts.skin) or '-'}; "
              f"jaw {', '.join(parts.jaw_rigid) or '-'}")
-    used = head.coords[np.unique(head.mesh.triangles)]
+    used = head.coords[head.drawn]
     size = float(np.linalg.norm(np.ptp(used, axis=0)))
     return Rig(obj_path, fit.up, fit.front, units, marks, scale, head.frame, parts,
                camera_distance=TEMPLATE_CAMERA * scale / size)

@@ -7,6 +7,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from scipy import ndimage
 
 from engine.geometry.raster import covered_pixels
 
@@ -35,8 +36,6 @@ class HeightMap:
 
     def sample(self, xy: Array, image: Array | None = None) -> Array:
         """Bilinear samples of ``image`` (default: the depth) at frame points; NaN outside the map."""
-        from scipy import ndimage
-
         image = self.depth if image is None else image
         cr = self.pixel(xy)
         return ndimage.map_coordinates(image, [cr[:, 1], cr[:, 0]], order=1, mode="constant", cval=np.nan)

@@ -7,10 +7,11 @@ from __future__ import annotations
 
 import warnings
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
+from scipy import ndimage
 
 from engine.core.yamlio import load_yaml
 from engine.geometry.mesh import MeshData, build_mesh, frame_matrix
@@ -43,16 +44,18 @@ class Head:
     coords: Array  # (P, 3) frame coordinates of the OBJ's v lines
     triangle_part: Array  # (F,) index into ``parts``
     parts: list[str]
+    drawn: Array  # position indices some triangle uses (a v line no face names is not part of the head)
 
     def turned(self, up: str, front: str) -> Head:
         """The same mesh seen with other axes."""
-        frame = frame_matrix(up, front)
-        return Head(self.obj, self.mesh, frame, self.mesh.rest @ frame.T, self.triangle_part, self.parts)
+        return self.seen(frame_matrix(up, front))
 
     def rotated(self, turn: Array) -> Head:
         """The same mesh seen in a frame turned by ``turn`` (a rotation of frame coordinates)."""
-        frame = turn @ self.frame
-        return Head(self.obj, self.mesh, frame, self.mesh.rest @ frame.T, self.triangle_part, self.parts)
+        return self.seen(turn @ self.frame)
+
+    def seen(self, frame: Array) -> Head:
+        return replace(self, frame=frame, coords=self.mesh.rest @ frame.T)
 
 
 def load_head(path: Path | str | ObjData, up: str = "+y", front: str = "+z") -> Head:
@@ -61,14 +64,12 @@ def load_head(path: Path | str | ObjData, up: str = "+y", front: str = "+z") -> 
     mesh = build_mesh(obj, parts, "+y", "+z")
     groups = sorted(mesh.groups, key=lambda g: g.first)  # triangles are stored group after group
     triangle_part = np.concatenate([np.full(g.count // 3, parts.index(g.part), dtype=np.int64) for g in groups])
-    frame = frame_matrix(up, front)
-    return Head(obj, mesh, frame, mesh.rest @ frame.T, triangle_part, parts)
+    return Head(obj, mesh, np.eye(3), mesh.rest, triangle_part, parts, np.unique(mesh.triangles)).turned(up, front)
 
 
 def nose_tip(head: Head) -> Array:
     """The frontmost point near the symmetry plane: in profile, the nose stands out in front of everything."""
-    used = np.unique(head.mesh.triangles)
-    pts = head.coords[used]
+    pts = head.coords[head.drawn]
     lo, hi = pts.min(axis=0), pts.max(axis=0)
     middle = 0.5 * (lo[0] + hi[0])
     near = pts[np.abs(pts[:, 0] - middle) <= 0.04 * (hi[0] - lo[0])]
@@ -182,8 +183,6 @@ def refine_scale(head: Head, template: Template, tip: Array, scale: float) -> fl
 
 
 def registration_fit(template: Template, moving: Array, u: Array) -> float:
-    from scipy import ndimage
-
     rows, cols = np.mgrid[0:moving.shape[0], 0:moving.shape[1]].astype(np.float64)
     warped = ndimage.map_coordinates(moving, [rows + u[0], cols + u[1]], order=1, mode="nearest")
     face = ~np.isnan(template.view.depth)
@@ -194,8 +193,6 @@ def registration_fit(template: Template, moving: Array, u: Array) -> float:
 
 def transfer(point: Array, template: Template, view: HeightMap, u: Array) -> Array:
     """A template landmark (cm, relative to the nose tip) on the head (template cm, relative to its nose tip)."""
-    from scipy import ndimage
-
     col, row = template.view.pixel(point[:2])[0]
     du = [ndimage.map_coordinates(u[k], [[row], [col]], order=1, mode="nearest")[0] for k in (0, 1)]
     xy = view.xy(np.array([row + du[0]]), np.array([col + du[1]]))[0]
@@ -244,8 +241,6 @@ def skin_parts(head: Head, view: HeightMap) -> list[str]:
 def openings(head: Head, located: Located, skin: list[str]) -> tuple[Array, HeightMap]:
     """Where the skin parts alone leave a hole in the front view (an open eye or mouth): a boolean image, and
     the skin-only view it was found on."""
-    from scipy import ndimage
-
     ids = [head.parts.index(p) for p in skin]
     triangles = head.mesh.triangles[np.isin(head.triangle_part, ids)]
     coords = (head.coords - located.origin) / located.scale
@@ -260,8 +255,6 @@ def openings(head: Head, located: Located, skin: list[str]) -> tuple[Array, Heig
 def refine_eye(head: Head, located: Located, side: str, hole: Array, skin_view: HeightMap) -> bool:
     """Corners and lid margins from the eye opening in the skin, eye centre and radius from an eyeball object,
     where the head has them. Returns whether the opening was found."""
-    from scipy import ndimage
-
     frame = head.frame
     marks = located.landmarks
     view = located.view
@@ -311,8 +304,6 @@ def refine_eye(head: Head, located: Located, side: str, hole: Array, skin_view: 
 def refine_mouth(head: Head, located: Located, hole: Array, skin_view: HeightMap) -> bool:
     """Lip corners and mouth centre from the mouth slit found on the head: the horizontal crease (or opening)
     between the lips, followed out from the middle until it fades. Returns whether a slit was found."""
-    from scipy import ndimage
-
     frame = head.frame
     marks = located.landmarks
     view = located.view
@@ -413,8 +404,6 @@ def front_texture(head: Head, view: HeightMap) -> Array | None:
 def refine_brows(head: Head, located: Located, texture: Array) -> list[str]:
     """Brow ends and middles from the dark band of brow hair the texture shows above each eye. Returns the
     sides refined."""
-    from scipy import ndimage
-
     frame = head.frame
     marks = located.landmarks
     view = located.view

@@ -6,6 +6,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.spatial import cKDTree
 
 from engine.geometry.mesh import AXES
 from game.rig.locate import Head, Template, nose_tip, sagittal_profile
@@ -27,7 +28,7 @@ def orientations() -> list[tuple[str, str]]:
 def profile_fit(head: Head, template: Template) -> tuple[float, float]:
     """(scale, cost) of the head's midline profile against the template's, as the head is turned now."""
     tip = nose_tip(head)
-    used = head.coords[np.unique(head.mesh.triangles)]
+    used = head.coords[head.drawn]
     width = float(np.ptp(used[:, 0]))
     y, z = sagittal_profile(head, tip, 0.6 * float(np.ptp(used[:, 1])))
     ty, tz = template.profile
@@ -57,9 +58,7 @@ def mirror_misfit(points: np.ndarray, tree) -> float:
 def symmetry_turn(head: Head, limit: float = 20.0) -> tuple[float, float]:
     """(yaw, roll) in degrees that make the head most mirror-symmetric about its middle plane: a scan is rarely
     turned exactly along the OBJ's axes. Searched coarse to fine within ±``limit``."""
-    from scipy.spatial import cKDTree
-
-    used = head.coords[np.unique(head.mesh.triangles)]
+    used = head.coords[head.drawn]
     rng = np.random.default_rng(0)
     sample = used[rng.choice(len(used), min(len(used), 3000), replace=False)]
     centre = sample.mean(axis=0)

@@ -116,7 +116,7 @@ class Rig:
 
 
 def scene_text(rig: Rig, scene_path: Path, landmarks_path: Path, facs_path: Path) -> tuple[str, list[str]]:
-    """The scene YAML and the names of its muscles."""
+    """The scene YAML and the names of its zones and muscles."""
     groups = {"LIDS": rig.parts.lids, "JAW_RIGID": rig.parts.jaw_rigid, "EYE_R": rig.parts.eyes.get("R", []),
               "EYE_L": rig.parts.eyes.get("L", [])}
     muscles = standard.rig(rig.scale, groups, bool(rig.parts.eyes.get("R") and rig.parts.eyes.get("L")), rig.frame)
@@ -125,6 +125,7 @@ def scene_text(rig: Rig, scene_path: Path, landmarks_path: Path, facs_path: Path
     def rel(path: Path) -> str:
         return Path(os.path.relpath(path.resolve(), base.resolve())).as_posix()
 
+    thesis_zones = zones(rig.scale, rig.frame)
     target = standard.frame_vector([0.0, -1.5, -8.0], rig.scale, rig.frame)
     lines = [
         f"# A rig for {rig.obj.name}, written by `mimika rig` (docs/rigging.md). Edit freely: every point is a",
@@ -144,12 +145,12 @@ def scene_text(rig: Rig, scene_path: Path, landmarks_path: Path, facs_path: Path
         f"expressions: {rel(facs_path)}",
         "",
         "zones:",
-        *entries(zones(rig.scale, rig.frame)),
+        *entries(thesis_zones),
         "",
         "muscles:",
         *entries(muscles),
     ]
-    return "\n".join(lines) + "\n", [m["name"] for m in muscles]
+    return "\n".join(lines) + "\n", [d["name"] for d in thesis_zones + muscles]
 
 
 def write_rig(rig: Rig, scene_path: Path, landmarks_path: Path | None = None) -> list[Path]:
@@ -162,8 +163,8 @@ def write_rig(rig: Rig, scene_path: Path, landmarks_path: Path | None = None) ->
         text = landmarks_yaml(rig.landmarks, rig.obj.name, rig.units or "its units")
         atomic_write_bytes(landmarks_path, text.encode("utf-8"))
         written.append(landmarks_path)
-    scene, muscles = scene_text(rig, scene_path, landmarks_path, facs_path)
-    library = facs_library(set(muscles) | {z["name"] for z in zones(rig.scale, rig.frame)})
+    scene, deformers = scene_text(rig, scene_path, landmarks_path, facs_path)
+    library = facs_library(set(deformers))
     header = (f"# The FACS library for {scene_path.name}: data/facs.yaml as `mimika rig` found it, without what this\n"
               "# head's rig lacks. Edit freely.\n")
     atomic_write_bytes(facs_path, (header + yaml.safe_dump(library, sort_keys=False, width=120)).encode("utf-8"))
