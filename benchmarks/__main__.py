@@ -21,16 +21,16 @@ from benchmarks.harness import Section, goal_table, machine_table, versions  # n
 
 ROOT = Path(__file__).resolve().parents[1]
 REPORT = ROOT / "docs" / "benchmarks.md"
-FIGURES = ("1", "2", "3", "4", "5")
+FIGURES = ("1", "2", "3", "4", "5", "6")
 SUMMARY_FILE = Path(__file__).with_name("summary.md")  # hand-written analysis kept across runs
 
 
 def figures(args: argparse.Namespace) -> list[Section]:
-    from benchmarks import batch_render, deform_cost, editor_fps, load_select, twin_vs_blender
+    from benchmarks import batch_render, deform_cost, editor_fps, load_select, still_frames, twin_vs_blender
 
     runners = {"1": lambda: deform_cost.run(args.quick), "2": lambda: twin_vs_blender.run(args.quick, args.blender),
                "3": lambda: editor_fps.run(args.quick), "4": lambda: load_select.run(args.quick),
-               "5": lambda: batch_render.run(args.quick)}
+               "5": lambda: batch_render.run(args.quick), "6": lambda: still_frames.run(args.quick)}
     out = []
     for key in args.only:
         t0 = time.perf_counter()

@@ -1,14 +1,17 @@
-"""Dataset throughput: images/s of ``mimika dataset`` with 1 and 2 local workers and with local Ray.
+"""Dataset throughput: images/s of ``mimika dataset`` end to end, and where a worker's time goes.
 
-(python -m benchmarks.dataset_speed [--count 200] [--size 256x256]). Each configuration renders a fresh folder
-through the real command (sampling, render, PNG encode, atomic write, labels), timed end to end, start-up
-included; ``images/s`` is count / wall time. Figures: docs/benchmarks.md, "Datasets".
+(python -m benchmarks.dataset_speed [--count 200] [--size 512x512] [--identities 10] [--ray]). Each case renders a
+fresh folder through the real command with its defaults (2 workers, PNG, masks, 68 landmarks, labels) or the
+options named, timed end to end, start-up included; ``images/s`` is count / wall time. ``--identities`` runs the
+identity case twice on a fresh cache: cold (heads generated) and warm (cached). Then one worker's CPU time per
+stage, measured in-process with ``time.process_time`` (all threads of the process, so llvmpipe's too: it is the
+cost, whatever else shares the cores). Figures: docs/benchmarks.md, "Datasets".
 """
 
 from __future__ import annotations
 
 import argparse
-import importlib.util
+import json
 import os
 import subprocess
 import sys
@@ -27,23 +30,99 @@ def run(out: Path, count: int, size: str, extra: list[str]) -> float:
     return time.perf_counter() - start
 
 
+def stages(size: tuple[int, int], images: int = 30) -> dict[str, float]:
+    """Milliseconds of CPU per image for each step of one worker (the steps of DatasetWorker.render_one)."""
+    from engine.gl.context import use_headless
+
+    use_headless(True)
+    from pyglet import gl
+
+    from engine.deform.evaluate import evaluate_positions
+    from game import DEFAULT_SCENE
+    from game.dataset import backdrop
+    from game.dataset.projection import linear_depth
+    from game.dataset.sampling import sample
+    from game.dataset.worker import DatasetWorker, Job, _write_all, shade
+
+    with tempfile.TemporaryDirectory() as tmp:
+        job = Job(scenes=(str(DEFAULT_SCENE),), identities=("{}",), config=None, seed=0, width=size[0],
+                  height=size[1], samples=0, mode="textured", out=tmp, suffix=".png")
+        worker = DatasetWorker(job)
+        worker.render([0])
+        head = worker.head
+        assert head is not None
+        cost: dict[str, float] = {}
+        clock = time.process_time
+
+        def tick(key: str, start: float) -> float:
+            now = clock()
+            cost[key] = cost.get(key, 0.0) + now - start
+            return now
+
+        r = head.renderer
+        for i in range(1, images + 1):
+            t = clock()
+            s = sample(head.config, head.scene.spec.facs, 0, i)
+            r.set_face(s.contractions)
+            r.set_view(s.view["yaw"], s.view["pitch"], s.view["distance"],
+                       backdrop.clear_colour(s.backdrop, (), size), s.view["roll"])
+            t = tick("sample + set face and view", t)
+            colour = r.render()
+            t = tick("colour pass (render + read)", t)
+            view, projection = r.camera.view(), r.camera.projection(size[0] / size[1])
+            deformed = evaluate_positions(head.scene.mesh.rest, head.state.influence, head.state.contractions)
+            t = tick("mesh deformed on the CPU (numpy twin)", t)
+            head.labels.draw(view, projection, deformed)
+            gl.glFinish()
+            t = tick("label pass draw", t)
+            classes = head.labels.read_classes()
+            linear_depth(head.labels.read_depth(), projection)
+            t = tick("label pass read (classes + depth)", t)
+            pixels = shade(colour, s, classes, backdrop.pixels(s.backdrop, (), size))
+            t = tick("shading tables + backdrop", t)
+            _write_all([(Path(tmp) / "x.png", pixels, ".png")])
+            t = tick("PNG encode + atomic write", t)
+            _write_all([(Path(tmp) / "x.jpg", pixels, ".jpg")])
+            t = tick("(JPEG encode + write instead)", t)
+            _write_all([(Path(tmp) / "m.png", classes, "L")])
+            t = tick("mask PNG + write", t)
+            worker.render_one(i)
+            t = tick("render_one, all of it (no writes)", t)
+        worker.close()
+    return {k: v / images * 1000.0 for k, v in cost.items()}
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--count", type=int, default=200)
-    parser.add_argument("--size", default="256x256")
+    parser.add_argument("--size", default="512x512")
+    parser.add_argument("--identities", type=int, default=0, help="also time N generated identities, cold and warm")
+    parser.add_argument("--ray", action="store_true", help="also the Ray backend (when installed)")
     args = parser.parse_args(argv)
-    cases = [("local, 1 worker", ["--workers", "1"]), ("local, 2 workers", ["--workers", "2"])]
-    if importlib.util.find_spec("ray") is not None:
-        cases.append(("Ray (local, 2 CPUs), 2 actors", ["--backend", "ray", "--workers", "2"]))
+    cases = [("defaults (2 workers, PNG)", []), ("--format jpg", ["--format", "jpg"]),
+             ("--workers 1", ["--workers", "1"])]
+    if args.ray:
+        cases.append(("--backend ray --workers 2", ["--backend", "ray", "--workers", "2"]))
     # Other processes may share the cores: the load average says how much they competed.
     print(f"{args.count} images of {args.size}, {os.cpu_count()} CPUs, load average before "
           f"{' / '.join(f'{x:.1f}' for x in os.getloadavg())}")
-    print("| backend | wall (s) | images/s |\n|---|---:|---:|")
+    print("| case | wall (s) | images/s |\n|---|---:|---:|")
     with tempfile.TemporaryDirectory() as tmp:
         for i, (label, extra) in enumerate(cases):
             seconds = run(Path(tmp) / f"ds{i}", args.count, args.size, extra)
             print(f"| {label} | {seconds:.1f} | {args.count / seconds:.1f} |", flush=True)
+        if args.identities:
+            extra = ["--identities", str(args.identities), "--cache", str(Path(tmp) / "cache")]
+            for label in ("cold cache", "warm cache"):
+                seconds = run(Path(tmp) / f"id_{label[:4]}", args.count, args.size, extra)
+                print(f"| --identities {args.identities}, {label} | {seconds:.1f} | {args.count / seconds:.1f} |",
+                      flush=True)
     print(f"load average after {' / '.join(f'{x:.1f}' for x in os.getloadavg())}")
+    width, height = (int(v) for v in args.size.split("x"))
+    print("\none worker, CPU ms per image (all its threads):")
+    for key, ms in stages((width, height)).items():
+        print(f"  {key:40s} {ms:6.1f}")
+    print(json.dumps({"load_average": os.getloadavg()}))
     return 0
 
 

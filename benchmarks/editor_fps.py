@@ -1,8 +1,10 @@
 """Figure 3: editor frame rate at 1280×720 under llvmpipe (Xvfb + GLX), every contraction changing every frame.
 
-The editor (default head, textured, HUD on, 4× MSAA window) against a bare pyglet program drawing the same
-render vertices with a plain lit shader in the same window config. Each runs in its own process on a private
-Xvfb screen (benchmarks/probe_editor.py), unthrottled; the first frames (shader JIT, uploads) are dropped.
+The editor (default head, textured, HUD on; antialiasing as ``mimika edit`` picks it: FXAA on a software
+renderer, 4× MSAA on a GPU) against a bare pyglet program drawing the same render vertices with a plain lit
+shader in a window without multisampling (the floor), and both with 4× MSAA for reference. Each runs in its own
+process on a private Xvfb screen (benchmarks/probe_editor.py), unthrottled; the first frames (shader JIT,
+uploads) are dropped; the runs alternate so a change in the machine's load hits them alike.
 """
 
 from __future__ import annotations
@@ -53,22 +55,31 @@ def run(quick: bool) -> Section:
         section.goals.append(Goal("editor ≥ 60 fps at 1280×720", "≥ 60 fps", "not run (no Xvfb)", None))
         return section
     frames = 20 if quick else 150
+    names = {"bare": "bare pyglet, plain shader, no MSAA (floor)", "editor": "mimika editor, all contractions "
+             "moving (auto: FXAA here)", "bare-msaa": "bare pyglet, 4× MSAA", "editor-msaa": "mimika editor, 4× MSAA",
+             "editor-none": "mimika editor, no antialiasing"}
     server, display = _xvfb()
+    if quick:  # the test suite: the two that the goals compare
+        names = {k: v for k, v in names.items() if k in ("bare", "editor")}
+    runs: dict[str, list[dict]] = {k: [] for k in names}
     try:
-        bare = _probe("bare", frames, display)
-        ed = _probe("editor", frames, display)
+        for _ in range(1 if quick else 2):
+            for which in names:
+                runs[which].append(_probe(which, frames // (1 if quick else 2), display))
     finally:
         server.terminate()
         server.wait(10)
-    rows = []
-    for name, d in (("bare pyglet, plain shader", bare), ("mimika editor, all contractions moving", ed)):
-        rows.append([name, d["stat"].ms(1), f"{1.0 / d['stat'].median:.1f}"])
-    slow = ed["stat"].median / bare["stat"].median
-    rows.append(["editor / bare frame time", f"{slow:.2f}×", ""])
+    data = {k: {"stat": Stat([t for r in v for t in r["times"][WARMUP:]]), "renderer": v[0]["renderer"]}
+            for k, v in runs.items()}
+    rows = [[label, data[k]["stat"].ms(1), f"{1.0 / data[k]['stat'].median:.1f}"] for k, label in names.items()]
+    fps = 1.0 / data["editor"]["stat"].median
+    bare_fps = 1.0 / data["bare"]["stat"].median
+    share = fps / bare_fps
+    rows.append(["editor fps / bare fps (both as shipped: FXAA vs no AA)", f"{share:.2f}", ""])
     section.tables.append(Table(["program", "frame ms, median (IQR)", "fps (1/median)"], rows,
-                                f"{frames} frames after {WARMUP} warm-up, {WIDTH}×{HEIGHT}, {ed['renderer']}"))
-    fps = 1.0 / ed["stat"].median
+                                f"{frames} frames after {WARMUP} warm-up each, {WIDTH}×{HEIGHT}, "
+                                f"{data['editor']['renderer']}"))
     section.goals.append(Goal("editor ≥ 60 fps at 1280×720", "≥ 60 fps", f"{fps:.1f} fps", fps >= 60.0))
-    section.goals.append(Goal("editor frame time ≤ 1.15× the bare program's", "≤ 1.15×", f"{slow:.2f}×",
-                              slow <= 1.15))
+    section.goals.append(Goal("editor ≥ 0.9× the bare program's fps (no MSAA)", "≥ 0.9×", f"{share:.2f}×",
+                              share >= 0.9))
     return section

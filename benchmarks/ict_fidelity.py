@@ -178,23 +178,17 @@ EXTRA = """
 
 The ratio goal is met everywhere: strengths in game/rig/standard.py (and the AU weights in data/facs.yaml where an
 AU mixes muscles) are set so that intensity 1.0 moves as far as the artist's shape. The cosine goal is a matter of
-shape, and seven AUs (13 rows) stay below it:
+shape. Until the muscles had `spread` (docs/scene-format.md: the pull blurred along the skin over 0.3–2 cm, as
+skin is one elastic sheet) seven AUs stayed below it (AU1 0.80, AU6 0.76, AU9 0.82, AU10 0.81, AU15 0.80,
+AU16 0.79, AU22 0.83): a Waters cone stops at its edge and the artist's fields fade out over centimetres. Per-muscle
+widths chosen by coordinate descent against these shapes, strengths rescaled to ratio 1, and a new placement of
+the inner frontalis (a bounded Nelder-Mead search with the spread) lift them to 0.86–0.91. One AU stays below:
 
-- `AU1` (≈0.80): browInnerUp lifts the whole inner forehead and slightly the scalp behind it, a broad sculpted
-  field; the frontalis sheet's fibres move skin along cones from the brow, and no placement found by bounded
-  searches (±3 cm around the current one) gets past 0.81; even the best non-negative mix of every muscle of the
-  rig reaches only 0.83.
-- `AU6` (≈0.76): cheekSquint lifts the cheek to the jaw line and lowers the brow a little; the orbital
-  orbicularis is a sphincter sector, and with the lids it reaches 0.76 (the best mix of it, the lids, levator
-  labii and zygomatic major: 0.81).
-- `AU9` (≈0.82), `AU10` (≈0.81): the sneer and the upper-lip raise fold the nasolabial region in a way one Waters
-  cone (plus levator_nasi at 0.3 for AU10) does not reproduce; the best mixes (levator labii, corrugator and
-  orbicularis oculi added to AU9, zygomatic major to AU10) reach 0.84 and 0.83, still short.
-- `AU15` (≈0.80), `AU16` (≈0.79): mouthFrown and mouthLowerDown also move the chin and the other lip; one linear
-  muscle (with a trace of jaw for AU16) cannot, and a search that moves the depressor_labii origin under the jaw
-  into the neck (and the insertion in front of the lip) gained only 0.025, so it stays on the bone.
-- `AU22` (≈0.83): the funnel is a mix (pucker, orbicularis oris, depressor and levator labii) whose weights are the
-  least-squares best ones; the shape of each part limits it.
+- `AU6` (≈0.77): cheekSquint lifts the cheek to the jaw line and lowers the brow a little; the orbital
+  orbicularis is a sphincter sector, and with the lids it reaches 0.77; a search over its centre, radii, depth,
+  sector, sideways squeeze, push and spread gets 0.78, and the best non-negative mix of every muscle of the rig
+  (spread or not) and the lids 0.83. The field needs a muscle shape the rig does not have (a broad cheek pad
+  pushed up by the orbicularis, not squeezed toward a centre).
 
 ## Lids, lashes and lips
 
@@ -203,10 +197,11 @@ shape, and seven AUs (13 rows) stay below it:
   carry most of eyeBlink's motion, which is why blink was at 0.47 before. The lids rotate about the eyeball
   centre, so they close (AU43/45: the upper margin is carried 14 % past a point just above the lower lid's)
   without entering the eyeball where the weight is 1. Where it is partial (the lid's inner surface just before
-  the margin) a weighted rotation moves along the chord and cuts inward a little: at AU43/45 about 30 inner-lid
-  vertices per eye end up to 0.7 mm inside the eyeball, under the closed lid (the earlier placement: 9, 0.6 mm);
-  avoiding it fully would take an eyelid kind that keeps the radius. `AU5` is `lid_upper` at −0.27: the same wide
-  lid weights open it as far as eyeWide.
+  the margin) a weighted rotation alone would move along the chord and cut inward (22 lid-skin vertices per eye,
+  up to 0.45 mm inside); eyelids are *arc* rotations (engine/deform/basis.py `arc_push`: a radial push linear in
+  the versine, so the GPU, the twin and glTF carry it), which keep partly weighted points at their distance from
+  the eye centre: 2 vertices per eye remain 0.085 mm inside, where the upper and lower lids' turns add up.
+  `AU5` is `lid_upper` at −0.27: the same wide lid weights open it as far as eyeWide.
 - Lips part: `lips_part` (kind `lip_part`, engine/face/kinds/lip_part.py) turns the lower lip about the jaw
   hinge with the weight the jaw's plane weight leaves out where the lips touch, found by distance along the
   surface from a point on each lip, and moves the lower teeth, gums and tongue rigidly (a plane through the hinge

@@ -122,8 +122,39 @@ def selection(size: int, runs: int, subset: int) -> dict:
             "agree": bool(np.array_equal(loop, vec)), "selected": selected}
 
 
+def process_runs(runs: int, out: Path) -> dict[str, Stat]:
+    """Whole processes, interpreter start to exit: ``mimika render`` of the default scene (800×800, 4× MSAA, PNG
+    written) cold (Mesa's shader disk cache off: every shader compiled) and warm, against the floor of
+    importing its libraries."""
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    cold = {**env, "MESA_SHADER_CACHE_DISABLE": "true"}
+    commands = {
+        "floor: python -c 'import pyglet, numpy, PIL, yaml'": ([sys.executable, "-c", "import pyglet, numpy, PIL, "
+                                                                 "yaml"], env),
+        "mimika render, cold (no shader cache)": ([sys.executable, "-m", "game", "render", "--out", str(out)],
+                                                  cold),
+        "mimika render, warm": ([sys.executable, "-m", "game", "render", "--out", str(out)], env),
+    }
+    times: dict[str, list[float]] = {k: [] for k in commands}
+    for _ in range(runs):
+        for name, (cmd, environ) in commands.items():
+            t0 = time.perf_counter()
+            proc = subprocess.run(cmd, capture_output=True, text=True, env=environ, cwd=ROOT, timeout=300)
+            times[name].append(time.perf_counter() - t0)
+            if proc.returncode != 0:
+                raise RuntimeError(f"{' '.join(cmd)} failed: {proc.stderr[-800:]}")
+    return {k: Stat(v) for k, v in times.items()}
+
+
 def run(quick: bool) -> Section:
     section = Section("4. Scene load to first frame; selecting 50 zones", __doc__.split("\n", 2)[2].strip())
+    with tempfile.TemporaryDirectory(prefix="mimika-bench-") as folder:
+        whole = process_runs(1 if quick else 5, Path(folder) / "out.png")
+    section.tables.append(Table(["process", "s, median (IQR)"], [[k, v.s(2)] for k, v in whole.items()],
+                                f"{len(next(iter(whole.values())).samples)} runs each, alternating"))
+    for name in ("mimika render, cold (no shader cache)", "mimika render, warm"):
+        section.goals.append(Goal(f"whole `{name}` process", "≤ 1 s", f"{whole[name].median:.2f} s",
+                                  whole[name].median <= 1.0))
     loads = load_runs(2 if quick else 5)
     keys = ["import", "load", "context", "app", "frame"]
     total = Stat([sum(r[k] for k in keys[1:]) for r in loads])

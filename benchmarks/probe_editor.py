@@ -1,8 +1,9 @@
 """Run under Xvfb by editor_fps: frame times of a real window, the editor or a bare pyglet program.
 
-``editor``: game.editor.Editor on the default scene (HUD on), with a system that moves every contraction every
-frame. ``bare``: a plain pyglet program (pyglet.graphics.shader + vertex_list_indexed) drawing the same render
-vertices with a simple lit shader, same window config (engine.gl.context.create_window). Both run an unthrottled
+``editor``: game.editor.Editor on the default scene (HUD on, antialiasing as ``mimika edit`` chooses it; or
+``editor-msaa`` / ``editor-none``), with a system that moves every contraction every frame. ``bare``: a plain
+pyglet program (pyglet.graphics.shader + vertex_list_indexed) drawing the same render vertices with a simple lit
+shader in a window without multisampling (``bare-msaa``: 4x). Both run an unthrottled
 loop (dispatch_events, on_draw, flip); prints one JSON line of per-frame seconds.
 """
 
@@ -46,7 +47,7 @@ def _loop(window, frames: int, draw) -> list[float]:
     return out
 
 
-def editor(frames: int, width: int, height: int) -> list[float]:
+def editor(frames: int, width: int, height: int, antialias: str = "auto") -> list[float]:
     from benchmarks.synthetic import DEFAULT_SCENE
     from engine.ecs.app import System
     from engine.ecs.world import contraction, names
@@ -74,12 +75,12 @@ def editor(frames: int, width: int, height: int) -> list[float]:
                 if con is not None:
                     con.set(lo + (hi - lo) * 0.5 * (1 + math.sin(self.t * 3 + k)))
 
-    ed = Editor(scene, width, height, tempfile.mkdtemp(prefix="mimika-shots-"), 0)
+    ed = Editor(scene, width, height, tempfile.mkdtemp(prefix="mimika-shots-"), 0, antialias=antialias)
     ed.app.add_system(Wiggle())
     return _loop(ed.window, frames, ed.on_draw)
 
 
-def bare(frames: int, width: int, height: int) -> list[float]:
+def bare(frames: int, width: int, height: int, samples: int = 0) -> list[float]:
     import numpy as np
     import pyglet
     from pyglet import gl
@@ -91,7 +92,7 @@ def bare(frames: int, width: int, height: int) -> list[float]:
 
     scene = default_scene()
     mesh = scene.mesh
-    window = create_window(width, height, caption="bare pyglet")
+    window = create_window(width, height, caption="bare pyglet", samples=samples)
     program = ShaderProgram(Shader(VERTEX, "vertex"), Shader(FRAGMENT, "fragment"))
     vp = mesh.vertex_pos
     batch = pyglet.graphics.Batch()
@@ -121,7 +122,11 @@ if __name__ == "__main__":
 
     use_headless(False)
     which, count, w, h = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4])
-    times = (editor if which == "editor" else bare)(count, w, h)
+    # bare: no MSAA (the floor); bare-msaa: 4x; editor: antialias auto; editor-msaa / editor-none: forced
+    runs = {"bare": lambda: bare(count, w, h), "bare-msaa": lambda: bare(count, w, h, samples=4),
+            "editor": lambda: editor(count, w, h), "editor-msaa": lambda: editor(count, w, h, "msaa"),
+            "editor-none": lambda: editor(count, w, h, "none")}
+    times = runs[which]()
     from pyglet.gl import gl_info
 
     print(json.dumps({"times": times, "renderer": gl_info.get_renderer()}))

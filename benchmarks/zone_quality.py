@@ -4,7 +4,9 @@ For every zone of the bundled and real-head scenes, at both ends of its range, t
 is compared with the rest mesh over the triangles the zone touches: *flipped* counts triangles whose normal
 turned more than 90°, *fold* the largest angle (degrees) between a triangle's normal before and after, and
 *stretch* the largest ratio of an edge's length after to before. Each zone is measured with its scene's own
-settings and with the feather / slide values in FEATHERS / SLIDES, so the defaults can be chosen from figures.
+settings and with the feather / slide / depth-test values in FEATHERS / SLIDES / DEPTH_TESTS, so the defaults
+can be chosen from figures (docs/scene-format.md, "Defaults that never crease or tear", has the result; the test
+tests/test_zone_shapes.py keeps it).
 """
 
 from __future__ import annotations
@@ -26,6 +28,7 @@ SCENES = [ROOT / "data" / "default.yaml"] + [ROOT / "tests" / "scenes" / f"{n}.y
                                               for n in ("makehuman", "ict", "lee_perry_smith")]
 FEATHERS = (0.3, 0.5, 0.7)
 SLIDES = (True, False)
+DEPTH_TESTS = ("front", "range")
 
 
 def quality(scene, basis, c: float) -> tuple[int, float, float]:
@@ -57,6 +60,8 @@ def main() -> int:
                 variants.append((f"feather {f}", {**spec.params, "feather": f}))
             if "slide" in spec.params:
                 variants += [(f"slide {s}", {**spec.params, "slide": s}) for s in SLIDES]
+            if "depth_test" in spec.params:
+                variants += [(f"depth_test {t}", {**spec.params, "depth_test": t}) for t in DEPTH_TESTS]
             for label, params in variants:
                 basis = build_deformer(replace(spec, params=params), ctx)
                 for c in spec.range:

@@ -45,10 +45,72 @@ view:
   yaw: [-30, 30]        # degrees added to the scene camera's yaw
   pitch: [-12, 12]      # degrees added to its pitch
   distance: [0.9, 1.15] # factor on its distance
+  roll: [-8, 8]         # degrees the camera turns about its viewing axis
 
-# The shader's lights are fixed in view space, so yaw/pitch already move them over the face; these vary the
-# camera's exposure, its white balance and the backdrop.
+# The shader's lights are fixed in view space, so yaw/pitch/roll already move them over the face; these vary the
+# camera's exposure and white balance, the colour of the light on the head, and the backdrop's grey level.
 lighting:
   exposure: [0.8, 1.2]
   white_balance: 0.08       # ± per-channel gain
+  colour_temperature: [3800, 8000]  # kelvin of the light on the head (6500: neutral)
   background: [0.05, 0.45]  # grey level
+
+# What is behind the head: flat by default; these are the chances of the other kinds.
+backdrop:
+  gradient: 0.4   # a vertical gradient between two backdrop colours
+  images: 0.5     # a crop of a photo from --backgrounds FOLDER (ignored without one)
+  tint: 0.25      # ± per-channel colour of flat and gradient backdrops
+
+# --identities N draws N heads from the generator's ranges (game/head/params.py, docs/head.md).
+identities:
+  spread: 0.8         # share of each parameter's range around its default (1: the whole range)
+  texture_size: 512   # skin texture side in texels (the bundled head's is 1024; this one halves generation)
+  skin_tones:         # base skin RGB, light to dark; an identity mixes two neighbours
+    - [0.94, 0.78, 0.69]
+    - [0.86, 0.66, 0.55]
+    - [0.78, 0.56, 0.42]
+    - [0.64, 0.44, 0.31]
+    - [0.50, 0.33, 0.23]
+    - [0.36, 0.23, 0.16]
+  eye_colours:        # iris RGB: brown, dark brown, hazel, green, blue, grey
+    - [0.36, 0.25, 0.14]
+    - [0.20, 0.12, 0.07]
+    - [0.42, 0.34, 0.16]
+    - [0.26, 0.36, 0.18]
+    - [0.26, 0.40, 0.58]
+    - [0.40, 0.44, 0.47]
+  mottling: [0.0, 0.08]   # blotchy tone variation over the skin
+
+# Segmentation classes of the masks (0 is the background). Rules apply in order, a later one overriding an
+# earlier one; a rule takes the vertices of its 'objects' (all when absent; names a head lacks match nothing)
+# that lie in all of its regions: 'near' a polyline of head points (landmark or mix of landmarks + offset in
+# cm, x the head's left, y up, z front), 'below' the plane of three points, or a 'uv' box / 'uv_disc' of the
+# texture. Triangles take the class of their last vertex, so borders follow mesh edges.
+classes:
+  - {name: skin}
+  - name: neck
+    objects: [skin]
+    below: [{at: jaw_angle_R, offset: [0, -1.0, 0]}, {at: chin, offset: [0, -0.4, -1.0]},
+            {at: jaw_angle_L, offset: [0, -1.0, 0]}]
+  - name: brows
+    objects: [skin]
+    near: {through: [{at: brow_R_outer}, {at: brow_R_mid}, {at: brow_R_inner}], radius: 0.45}
+  - name: brows
+    objects: [skin]
+    near: {through: [{at: brow_L_inner}, {at: brow_L_mid}, {at: brow_L_outer}], radius: 0.45}
+  - name: upper_lip
+    objects: [skin]
+    near: {through: [{at: lip_corner_R}, {at: upper_lip_center, offset: [-1.1, 0.05, -0.2]},
+                     {at: upper_lip_center}, {at: upper_lip_center, offset: [1.1, 0.05, -0.2]},
+                     {at: lip_corner_L}], radius: 0.42}
+  - name: lower_lip
+    objects: [skin]
+    near: {through: [{at: lip_corner_R}, {at: lower_lip_center, offset: [-1.1, 0.05, -0.2]},
+                     {at: lower_lip_center}, {at: lower_lip_center, offset: [1.1, 0.05, -0.2]},
+                     {at: lip_corner_L}], radius: 0.5}
+  - {name: ears, objects: [ear_L, ear_R]}
+  - {name: sclera, objects: [eye_L, eye_R]}
+  - {name: iris, objects: [eye_L, eye_R], uv_disc: [0.5, 0.5, 0.085]}
+  - {name: mouth, objects: [mouth]}
+  - {name: teeth, objects: [mouth], uv: [0.5, 0.5, 1.0, 1.0]}
+  - {name: tongue, objects: [mouth], uv: [0.5, 0.0, 1.0, 0.5]}

@@ -75,141 +75,157 @@ zones:
 # levator_nasi ends (falloff_end) short of the nostril rim and levator_labii weaker, so the nostrils do not open
 # into holes; zygomatic_major with a longer falloff; 'edge: smooth' on the lower-face linear muscles so their
 # cones leave no shading seam; less lower-lid overshoot; jaw blend [-0.7, 3].
+# 'spread' (cm) as in the standard rig carries each pull along the skin past the cone's edge, so the forehead
+# and glabella fold smoothly in surprise and anger; strengths raised so each muscle's reach stays as it was.
 action_units: facs.yaml
 expressions: facs.yaml
 muscles:
   - name: frontalis_inner_R
     type: sheet
+    spread: 1.5
     fibres: 4
     attachments: [{at: forehead_center, offset: [-0.79, 1.5667, 1.0105]}, {at: forehead_center, offset: [-5.51, 1.9767, -0.2795]}]
     insertions: [{at: brow_R_inner, offset: [-0.6427, -0.2717, 1.8934]}, {at: brow_R_inner, offset: [-3.4327, 1.3583, 0.4534]}]
     angle: 31.88
     falloff_start: 1
     falloff_end: 1.4
-    strength: 0.14
+    strength: 0.2589
     slide: true
   - name: frontalis_inner_L
     type: sheet
+    spread: 1.5
     fibres: 4
     attachments: [{at: forehead_center, offset: [0.79, 1.5667, 1.0105]}, {at: forehead_center, offset: [5.51, 1.9767, -0.2795]}]
     insertions: [{at: brow_L_inner, offset: [0.6427, -0.2717, 1.8934]}, {at: brow_L_inner, offset: [3.4327, 1.3583, 0.4534]}]
     angle: 31.88
     falloff_start: 1
     falloff_end: 1.4
-    strength: 0.14
+    strength: 0.2589
     slide: true
   - name: frontalis_outer_R
     type: sheet
+    spread: 0.5
     fibres: 4
     attachments: [{at: forehead_center, offset: [-3.04, 2.5667, -1.3795]}, {at: forehead_center, offset: [-7.92, 1.2367, -3.3695]}]
     insertions: [{at: brow_R_mid, offset: [-0.5998, 0.151, 1.3497]}, {at: brow_R_outer, offset: [0.9364, 0.8495, 2.0263]}]
     angle: 34.01
     falloff_start: 1
     falloff_end: 1.25
-    strength: 0.14
+    strength: 0.1763
     slide: true
   - name: frontalis_outer_L
     type: sheet
+    spread: 0.5
     fibres: 4
     attachments: [{at: forehead_center, offset: [3.04, 2.5667, -1.3795]}, {at: forehead_center, offset: [7.92, 1.2367, -3.3695]}]
     insertions: [{at: brow_L_mid, offset: [0.5998, 0.151, 1.3497]}, {at: brow_L_outer, offset: [-0.9364, 0.8495, 2.0263]}]
     angle: 34.01
     falloff_start: 1
     falloff_end: 1.25
-    strength: 0.14
+    strength: 0.1763
     slide: true
   - name: corrugator_R
     type: linear
+    spread: 1.5
     attachment: {at: glabella, offset: [-0.8, -0.7, -0.6]}
     insertion: {at: brow_R_mid, offset: [0.0402, 0.261, 0.0297]}
     angle: 60
-    strength: 0.35
+    strength: 0.6888
     slide: true
   - name: corrugator_L
     type: linear
+    spread: 1.5
     attachment: {at: glabella, offset: [0.8, -0.7, -0.6]}
     insertion: {at: brow_L_mid, offset: [-0.0402, 0.261, 0.0297]}
     angle: 60
-    strength: 0.35
+    strength: 0.6888
     slide: true
   - name: orbicularis_oculi_R
     type: sphincter
+    spread: 0.5
     center: {at: eye_R_center, offset: [-1.93, 0.07, -0.25]}
     width: 8.9
     height: 22.09
     depth: 4.46
     inner: 0
-    strength: 0.45
-    protrude: 0.35
+    strength: 0.4661
+    protrude: 0.3626
     sector: [148.84, 335.51]
     sideways: 0.05
     profile: smooth
   - name: orbicularis_oculi_L
     type: sphincter
+    spread: 0.5
     center: {at: eye_L_center, offset: [1.93, 0.07, -0.25]}
     width: 8.9
     height: 22.09
     depth: 4.46
     inner: 0
-    strength: 0.45
-    protrude: 0.35
+    strength: 0.4661
+    protrude: 0.3626
     sector: [-155.51, 31.16]
     sideways: 0.05
     profile: smooth
   - name: levator_nasi_R
     type: linear
+    spread: 1.5
     attachment: {at: eye_R_inner, offset: [0.3, 0.5, -0.2]}
     insertion: {at: nostril_R, offset: [0.6924, 0.3126, 0.2145]}
     angle: 35
-    strength: 0.15
+    strength: 0.2919
     slide: true
     falloff_start: 4
     falloff_end: 5.2
     edge: smooth
   - name: levator_nasi_L
     type: linear
+    spread: 1.5
     attachment: {at: eye_L_inner, offset: [-0.3, 0.5, -0.2]}
     insertion: {at: nostril_L, offset: [-0.6924, 0.3126, 0.2145]}
     angle: 35
-    strength: 0.15
+    strength: 0.2919
     slide: true
     falloff_start: 4
     falloff_end: 5.2
     edge: smooth
   - name: levator_labii_R
     type: linear
+    spread: 1
     attachment: {at: eye_R_center, offset: [0, -1.1, 1.3]}
     insertion: {at: upper_lip_center, offset: [-2.01, 0.37, -0.77]}
     angle: 24.5
     falloff_start: 4.6
     falloff_end: 6.2
-    strength: 0.07
+    strength: 0.1175
     slide: true
     edge: smooth
   - name: levator_labii_L
     type: linear
+    spread: 1
     attachment: {at: eye_L_center, offset: [-0, -1.1, 1.3]}
     insertion: {at: upper_lip_center, offset: [2.01, 0.37, -0.77]}
     angle: 24.5
     falloff_start: 4.6
     falloff_end: 6.2
-    strength: 0.07
+    strength: 0.1175
     slide: true
     edge: smooth
   - name: zygomatic_minor_R
     type: linear
+    spread: 1
     attachment: {at: cheekbone_R, offset: [-0.2889, 0.7215, -0.738]}
     insertion: {at: upper_lip_center, offset: [-1.7, -0.3, -0.5]}
     angle: 25
-    strength: 0.12
+    strength: 0.1646
     slide: true
     edge: smooth
   - name: zygomatic_minor_L
     type: linear
+    spread: 1
     attachment: {at: cheekbone_L, offset: [0.2889, 0.7215, -0.738]}
     insertion: {at: upper_lip_center, offset: [1.7, -0.3, -0.5]}
     angle: 25
-    strength: 0.12
+    strength: 0.1646
     slide: true
     edge: smooth
   - name: zygomatic_major_R
@@ -230,17 +246,19 @@ muscles:
     edge: smooth
   - name: buccinator_R
     type: linear
+    spread: 0.5
     attachment: {at: lip_corner_R, offset: [-0.807, 1.9424, -3.492]}
     insertion: {at: lip_corner_R, offset: [-0.037, -0.7176, -0.192]}
     angle: 24.97
-    strength: 0.19
+    strength: 0.2102
     edge: smooth
   - name: buccinator_L
     type: linear
+    spread: 0.5
     attachment: {at: lip_corner_L, offset: [0.807, 1.9424, -3.492]}
     insertion: {at: lip_corner_L, offset: [0.037, -0.7176, -0.192]}
     angle: 24.97
-    strength: 0.19
+    strength: 0.2102
     edge: smooth
   - name: risorius_R
     type: linear
@@ -258,37 +276,41 @@ muscles:
     edge: smooth
   - name: depressor_anguli_R
     type: linear
+    spread: 1.5
     attachment: {at: chin, offset: [-5.3, -1.5251, -1.8308]}
     insertion: {at: lip_corner_R, offset: [-0.587, -0.0976, -0.262]}
     angle: 16.27
-    strength: 0.07
+    strength: 0.1055
     slide: true
     edge: smooth
   - name: depressor_anguli_L
     type: linear
+    spread: 1.5
     attachment: {at: chin, offset: [5.3, -1.5251, -1.8308]}
     insertion: {at: lip_corner_L, offset: [0.587, -0.0976, -0.262]}
     angle: 16.27
-    strength: 0.07
+    strength: 0.1055
     slide: true
     edge: smooth
   - name: depressor_labii_R
     type: linear
+    spread: 1
     attachment: {at: chin, offset: [-1.79, -1.1351, -2.0608]}
     insertion: {at: lower_lip_center, offset: [-0.86, 0.07, -0.34]}
     angle: 23.85
     falloff_start: 3.64
     falloff_end: 7.32
-    strength: 0.16
+    strength: 0.2531
     slide: true
   - name: depressor_labii_L
     type: linear
+    spread: 1
     attachment: {at: chin, offset: [1.79, -1.1351, -2.0608]}
     insertion: {at: lower_lip_center, offset: [0.86, 0.07, -0.34]}
     angle: 23.85
     falloff_start: 3.64
     falloff_end: 7.32
-    strength: 0.16
+    strength: 0.2531
     slide: true
   - name: lid_upper_R
     type: eyelid
@@ -344,41 +366,45 @@ muscles:
     objects: [skin]
   - name: procerus
     type: linear
+    spread: 1.5
     attachment: {at: nose_bridge, offset: [0, -2.9326, 1.0136]}
     insertion: {at: glabella, offset: [0, 0.8, 0]}
     angle: 35
-    strength: 0.35
+    strength: 0.6374
     slide: true
   - name: mentalis
     type: sphincter
+    spread: 1
     center: mouth_center
     width: 12
     height: 11.97
     depth: 6
     inner: 0
-    strength: 0.9
-    protrude: 0.57
+    strength: 1.0798
+    protrude: 0.6839
     sector: [180, 360]
     sideways: 0
     profile: smooth
   - name: orbicularis_oris
     type: sphincter
+    spread: 0.5
     center: mouth_center
     width: 6.6
     height: 4.6
     depth: 3
     inner: 0.55
-    strength: 0.22
-    protrude: 0.15
+    strength: 0.246
+    protrude: 0.1677
   - name: lips_pucker
     type: sphincter
+    spread: 0.5
     center: mouth_center
     width: 12
     height: 5.07
     depth: 3
     inner: -0
-    strength: 0.15
-    protrude: 1.79
+    strength: 0.1533
+    protrude: 1.8298
   - name: jaw
     type: jaw
     pivot: {at: jaw_pivot_R, offset: [0, 3.1, 0.3]}

@@ -1,5 +1,9 @@
 #!/usr/bin/env bash
-# A picture of the real editor window (HUD included) on a virtual screen: Xvfb + xdotool + ImageMagick's import.
+# Pictures of the real editor window (HUD and control panel included) on a virtual screen: Xvfb + xdotool +
+# ImageMagick's import. Writes docs/images/editor_window.png (zones shown, right brow raised, lip corner pulled),
+# editor_panel.png (the panel's filter found AU12, PageUp made the smile) and editor_zone_draw.png (Z and five
+# clicks on the cheek: the outline and the vertices it selects, before Enter; Esc cancels, so the bundled
+# scene is never written).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 display=:77
@@ -7,20 +11,57 @@ Xvfb $display -screen 0 1280x720x24 -nolisten tcp >/dev/null 2>&1 &
 xvfb=$!
 trap 'kill $xvfb 2>/dev/null || true' EXIT
 sleep 1
-DISPLAY=$display .venv/bin/mimika edit --size 1280x720 --no-plugins --screenshots /tmp/mimika-shots &
-editor=$!
-for _ in $(seq 60); do
-    window=$(DISPLAY=$display xdotool search --onlyvisible --name mimika 2>/dev/null | head -1 || true)
-    [ -n "$window" ] && break
-    sleep 0.5
-done
-DISPLAY=$display xdotool windowfocus "$window"
+export DISPLAY=$display
+
+start_editor() {
+    .venv/bin/mimika edit --size 1280x720 --no-plugins --screenshots /tmp/mimika-shots &
+    editor=$!
+    window=""
+    for _ in $(seq 60); do
+        window=$(xdotool search --onlyvisible --name mimika 2>/dev/null | head -1 || true)
+        [ -n "$window" ] && break
+        sleep 0.5
+    done
+    xdotool mousemove 640 40
+    xdotool windowfocus "$window"
+    sleep 1
+}
+
+hold() {  # KEY SECONDS
+    xdotool keydown "$1"; sleep "$2"; xdotool keyup "$1"
+}
+
+start_editor
+xdotool key n
+hold q 1.2
+hold r 1.0
 sleep 1
-DISPLAY=$display xdotool key n
-DISPLAY=$display xdotool keydown q; sleep 1.2; DISPLAY=$display xdotool keyup q
-DISPLAY=$display xdotool keydown r; sleep 1.0; DISPLAY=$display xdotool keyup r
-sleep 1
-DISPLAY=$display import -window root docs/images/editor_window.png
-DISPLAY=$display xdotool key Escape
+import -window root docs/images/editor_window.png
+xdotool key Escape
 wait $editor || true
-echo "wrote docs/images/editor_window.png"
+
+start_editor
+xdotool key slash
+xdotool type --delay 80 AU12
+sleep 0.5
+xdotool key Return
+xdotool key --delay 60 --repeat 17 Prior  # 5% of the range a press (and on while a frame sees it held): a full smile
+sleep 1
+import -window root docs/images/editor_panel.png
+xdotool key Escape
+wait $editor || true
+
+start_editor
+xdotool key z
+for corner in "545 392" "600 375" "615 430" "585 475" "535 455"; do
+    # shellcheck disable=SC2086
+    xdotool mousemove $corner click 1
+    sleep 0.6
+done
+xdotool mousemove 640 40
+sleep 1.5
+import -window root docs/images/editor_zone_draw.png
+xdotool key Escape  # cancel the drawing: the bundled scene stays as it is
+xdotool key Escape
+wait $editor || true
+echo "wrote docs/images/editor_window.png, editor_panel.png, editor_zone_draw.png"

@@ -15,11 +15,11 @@ from collections.abc import Callable
 
 from engine.core.errors import MimikaError
 from engine.core.log import log
-from game.commands import check, dataset, edit, export, head, render, rig
+from game.commands import check, dataset, edit, export, head, render, rig, say
 from game.options import common_parents
 
 EXIT_USAGE = 2
-COMMANDS = (edit, check, render, rig, head, export, dataset)  # in the order `mimika --help` lists them
+COMMANDS = (edit, check, render, say, rig, head, export, dataset)  # in the order `mimika --help` lists them
 
 
 class _Parser(argparse.ArgumentParser):
@@ -61,7 +61,8 @@ def main(argv: list[str] | None = None) -> int:
     except MimikaError as exc:
         if args.debug:
             traceback.print_exc()
-        print(f"mimika: {exc}", file=sys.stderr)
+        for line in str(exc).splitlines() or [""]:  # several errors of a file: one line each
+            print(f"mimika: {line}", file=sys.stderr)
         return EXIT_USAGE
     except KeyboardInterrupt:
         return 130

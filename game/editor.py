@@ -11,7 +11,7 @@ import numpy as np
 
 from engine.core.errors import MimikaError
 from engine.ecs.app import App
-from engine.ecs.components import KeyEvents, KeyState, RenderSettings, SceneState, Viewport
+from engine.ecs.components import DeformState, KeyEvents, KeyState, RenderSettings, SceneState, Viewport
 from engine.ecs.plugins import add_plugins
 from engine.ecs.reload import ReloadStatus, SceneWatcher
 from engine.ecs.runtime import make_app
@@ -21,21 +21,30 @@ from engine.face.facs import EXPRESSION_PREFIX
 from engine.face.save import save_expression
 from engine.geometry.camera import OrbitCamera
 from engine.scene.build import Scene
-from game.keymap import BUILTIN_KEYS, reserved
+from game.keymap import reserved
 from game.options import View
 
 
 def run_editor(scene: Scene, width: int, height: int, screenshot_dir: Path, frames: int = 0,
                trust: bool = False, plugins: bool = True, faces_file: Path = Path("expressions.yaml"),
-               view: View | None = None, timeline: Timeline | None = None) -> int:
+               view: View | None = None, timeline: Timeline | None = None, antialias: str = "auto",
+               say: str | None = None) -> int:
     from engine.gl.context import use_headless
 
     use_headless(False)  # before anything imports pyglet.gl: a real window (GLX)
-    editor = Editor(scene, width, height, screenshot_dir, frames, trust, plugins, faces_file)
+    editor = Editor(scene, width, height, screenshot_dir, frames, trust, plugins, faces_file, antialias)
     if timeline is not None:
         from game.animate import TimelinePlayer
 
         editor.app.add_system(TimelinePlayer(timeline))
+        editor.animating = True
+    if say is not None:  # F12 speaks the line (game.speech.player)
+        from game.speech.player import SpeechPlayer
+
+        player = SpeechPlayer(say)
+        editor.app.add_system(player)
+        editor.plugin_keys.update({k: f"{v} (speech)" for k, v in player.keys.items()})
+        editor.animating = True  # redraw every frame: the face moves on the sound's clock
     if view is not None:
         view.apply(camera())
     return editor.run()
@@ -43,16 +52,22 @@ def run_editor(scene: Scene, width: int, height: int, screenshot_dir: Path, fram
 
 class Editor:
     def __init__(self, scene: Scene, width: int, height: int, screenshot_dir: Path, frames: int,
-                 trust: bool = False, plugins: bool = True, faces_file: Path = Path("expressions.yaml")) -> None:
+                 trust: bool = False, plugins: bool = True, faces_file: Path = Path("expressions.yaml"),
+                 antialias: str = "auto") -> None:
         from engine.gl import window as win
         from engine.gl.context import create_window
         from engine.gl.systems import add_gl_systems
         from game.hud import Hud
+        from game.panel_view import PanelView
+        from game.zone_draw_view import ZoneTool
 
         self.win = win
         self.window = create_window(width, height, caption=f"mimika — {scene.spec.path.name}", samples=0)
         self.app = make_app(scene)
         add_gl_systems(self.app)
+        from engine.gl.framebuffer import WindowTarget
+
+        self.target = WindowTarget(antialias)  # MSAA on a GPU, FXAA on a software renderer (docs/benchmarks.md)
         self.app.add_system(SceneWatcher(reserved()))
         add_plugins(self.app, scene.spec.path, scene.spec.systems, trust=trust, entry_points=plugins)
         self.plugin_keys = check_plugin_keys(self.app)
@@ -62,6 +77,10 @@ class Editor:
         self.viewport = Viewport(*self.window.get_framebuffer_size())
         self.app.insert(self.viewport)
         self.hud = Hud(self.window)
+        self.panel = PanelView(self.window, self.app)  # every zone, muscle, AU and expression (game.panel)
+        self.zone_tool = ZoneTool(self.app)  # Z: draw a zone on the face (game.zone_draw)
+        self.message_scroll = 0
+        self._drag_owned = False  # a left drag that began on the panel sets a value instead of rotating
         self.screenshot_dir = screenshot_dir
         self.quit_after = frames
         self.frame = 0
@@ -70,6 +89,9 @@ class Editor:
         self.fps_shown, self.fps_shown_at = 0.0, 0.0
         self.steady_since: tuple[int, float] | None = None  # (frame, time) once start-up is over
         self.want_screenshot = False
+        self.animating = False  # a timeline plays: every frame is new
+        self.changed = True
+        self._last_signature: tuple = ()
         self.faces_file = faces_file
         self.preset_intensity = 1.0
         self.last_preset: str | None = None
@@ -77,6 +99,8 @@ class Editor:
 
     # -- frame -----------------------------------------------------------------------------------------------
     def on_draw(self) -> None:
+        if self.quit_after and self.frame >= self.quit_after:
+            return  # closing: --frames N draws exactly N frames
         now = time.perf_counter()
         dt = min(now - self.last, 0.25)  # a stall (window drag, breakpoint) must not jump the face
         self.last = now
@@ -84,8 +108,10 @@ class Editor:
         if now - self.fps_shown_at > 0.5:  # the HUD relayouts its text on change: not every frame for a digit
             self.fps_shown, self.fps_shown_at = self.fps, now
         self.viewport.width, self.viewport.height = self.window.get_framebuffer_size()
-        self.win.target_window(self.viewport.width, self.viewport.height)
+        self.target.begin(self.viewport.width, self.viewport.height)
+        self.panel.update(self.keys.held, dt)
         self.app.step(dt)
+        self.target.present()
         self.events.pressed.clear()
         if self.want_screenshot:
             self.want_screenshot = False
@@ -98,13 +124,30 @@ class Editor:
         if self.hud.visible:
             self.hud.update(hud_lines(items, self.fps_shown, self.settings, self.app.messages,
                                       status.error if status else None, self.plugin_keys, self._presets(),
-                                      self.preset_intensity))
+                                      self.preset_intensity, self.message_scroll, self.panel.summary()))
         self.hud.draw()
+        self.panel.visible = self.hud.visible
+        self.panel.draw()
+        self.zone_tool.draw(self.viewport.width, self.viewport.height)
+        signature = self._signature()
+        self.changed = signature != self._last_signature  # something moved: draw the next frame too
+        self._last_signature = signature
         self.frame += 1
         if self.frame == 30:
             self.steady_since = (self.frame, time.perf_counter())
         if self.quit_after and self.frame == self.quit_after:
             self._close_soon()
+
+    def _wants_frame(self) -> bool:
+        """Draw at full rate only while something can change: --frames, held keys, a timeline, a pending
+        screenshot, or a last frame that differed from the one before (plugins, reloads, value gauges)."""
+        return bool(self.quit_after or self.keys.held or self.animating or self.want_screenshot or self.changed)
+
+    def _signature(self) -> tuple:
+        state = self.app.get(DeformState)
+        values = state.contractions.tobytes() if state.contractions is not None else b""
+        return (state.version, values, camera().view().tobytes(), repr(vars(self.settings)),
+                len(self.app.messages), self.hud.visible, self.viewport.width, self.viewport.height)
 
     def _close_soon(self) -> None:
         self.win.close_soon(self.window)
@@ -126,13 +169,23 @@ class Editor:
 
     def on_key_press(self, symbol: int, modifiers: int):
         name = self._name(symbol)
+        shift = bool(modifiers & self.win.MOD_SHIFT)
+        if self.panel.typing:  # the filter takes every key: nothing else sees it
+            self.panel.key(name, shift)
+            return self.win.EVENT_HANDLED
+        if self.zone_tool.key(name):
+            return self.win.EVENT_HANDLED
+        if self.panel.key(name, shift):
+            if name in ("PAGEUP", "PAGEDOWN"):
+                self.keys.held.add(name)  # held: the panel moves the selected control every frame
+            return self.win.EVENT_HANDLED
         self.keys.held.add(name)
         self.events.pressed.append(name)
         bound = next((d.spec.name for d in deformers() if name in (d.spec.increase, d.spec.decrease)), None)
         if bound is not None:
             self.settings.highlight = bound  # the zone being worked on, for L (show its vertices)
         actions = {
-            "X": reset,
+            "X": self._reset,
             "P": lambda: setattr(self, "want_screenshot", True),
             "C": lambda: setattr(self.settings, "mode", "wireframe"),
             "V": lambda: setattr(self.settings, "mode", "textured"),
@@ -150,8 +203,11 @@ class Editor:
         elif name.isdigit() and name != "0" and int(name) <= len(presets):
             self._apply_preset(presets[int(name) - 1])
         elif name == "0":
-            reset()
+            self._reset()
             self.last_preset = None
+        elif name in ("BRACKETLEFT", "BRACKETRIGHT"):
+            step = 1 if name == "BRACKETLEFT" else -1
+            self.message_scroll = max(0, min(len(self.app.messages) - 1, self.message_scroll + step))
         elif name in ("MINUS", "EQUAL"):
             step = -0.25 if name == "MINUS" else 0.25
             self.preset_intensity = min(1.5, max(0.25, self.preset_intensity + step))
@@ -182,8 +238,13 @@ class Editor:
         except MimikaError as exc:
             self.app.report(f"expression '{name}' not applied: {exc}")
             return
+        self.panel.forget_terms()
         self.last_preset = name
         self.app.report(f"expression {name} at {self.preset_intensity:.2f}")
+
+    def _reset(self) -> None:
+        reset()
+        self.panel.forget_terms()
 
     def _save_face(self) -> None:
         """F5: the current face, as muscle/zone values, into the user's expressions file (atomic, comments kept)."""
@@ -197,6 +258,9 @@ class Editor:
             return
         self.app.report(f"saved expression '{name}' ({len(values)} values) to {self.faces_file}")
 
+    def on_text(self, text: str) -> None:
+        self.panel.text(text)
+
     def on_key_release(self, symbol: int, modifiers: int):
         self.keys.held.discard(self._name(symbol))
         return self.win.EVENT_HANDLED
@@ -205,7 +269,27 @@ class Editor:
         self.keys.held.clear()  # a key released while another window had focus must not stay held
 
     # -- mouse -----------------------------------------------------------------------------------------------
+    def on_mouse_press(self, x: int, y: int, button: int, modifiers: int) -> None:
+        self._drag_owned = button == self.win.LEFT and self.panel.press(x, y)
+        if self._drag_owned or button != self.win.LEFT:
+            return
+        width, height = self.viewport.width, self.viewport.height
+        scale = width / max(self.window.width, 1)  # window points -> framebuffer pixels (HiDPI)
+        if self.zone_tool.click(x * scale, y * scale, width, height):
+            return
+        picked = self.zone_tool.zone_at(x * scale, y * scale, width, height)
+        if picked is not None:
+            self.panel.model.select(picked)
+            self.settings.highlight = picked
+            self.app.report(f"selected zone {picked}")
+
+    def on_mouse_release(self, x: int, y: int, button: int, modifiers: int) -> None:
+        self.panel.release()
+        self._drag_owned = False
+
     def on_mouse_drag(self, x: int, y: int, dx: int, dy: int, buttons: int, modifiers: int) -> None:
+        if self._drag_owned and self.panel.drag(x, y):
+            return
         cam = camera()
         if buttons & self.win.LEFT:
             cam.rotate(dx, dy)
@@ -215,14 +299,15 @@ class Editor:
             cam.pan(dx, dy, self.window.height)
 
     def on_mouse_scroll(self, x: int, y: int, scroll_x: float, scroll_y: float) -> None:
-        camera().zoom(scroll_y)
+        if not self.panel.scroll(x, y, scroll_y):
+            camera().zoom(scroll_y)
 
     def on_close(self) -> None:
         self.app.stop()
 
     def run(self) -> int:
         start = time.perf_counter()
-        self.win.run(1 / 60)
+        self.win.run_on_demand(self.window, self._wants_frame, 1 / 60)
         end = time.perf_counter()
         first, since = self.steady_since or (0, start)  # after the first 30 frames (shader JIT, first uploads)
         if self.frame - first < 10:  # too short a run to leave the start-up out
@@ -243,7 +328,7 @@ def frame_on(cam: OrbitCamera, points: np.ndarray) -> None:
 
 def check_plugin_keys(app: App) -> dict[str, str]:
     """Plugin key bindings for the HUD; one that clashes with the editor's or the scene's keys is reported."""
-    taken = dict(BUILTIN_KEYS)
+    taken = reserved()
     for d in deformers():
         for key in (d.spec.increase, d.spec.decrease):
             if key:

@@ -30,7 +30,7 @@ class HeadlessRenderer:
         self.scene = scene
         self.window = create_window(16, 16, visible=False, samples=0)
         self.app = make_app(scene)
-        add_gl_systems(self.app)
+        self.gl = add_gl_systems(self.app)  # the Renderer: label passes draw its mesh
         self.app.insert(Viewport(width, height))
         self.settings = self.app.get(RenderSettings)
         self.settings.mode = mode
@@ -49,12 +49,14 @@ class HeadlessRenderer:
             set_contraction(name, value)
 
     def set_view(self, yaw: float | None = None, pitch: float | None = None, distance: float | None = None,
-                 background: tuple[float, float, float] | None = None) -> None:
-        """Camera relative to the scene's own view: yaw/pitch in degrees added to it, distance as a factor."""
+                 background: tuple[float, float, float] | None = None, roll: float = 0.0) -> None:
+        """Camera relative to the scene's own view: yaw/pitch in degrees added to it, distance as a factor,
+        roll in degrees about the viewing axis."""
         y0, p0, d0 = self.home
         self.camera.yaw = y0 + (yaw or 0.0)
         self.camera.pitch = max(-89.0, min(89.0, p0 + (pitch or 0.0)))
         self.camera.distance = d0 * (distance if distance is not None else 1.0)
+        self.camera.roll = roll
         self.settings.background = background if background is not None else self.default_background
 
     def render(self) -> np.ndarray:

@@ -1,8 +1,9 @@
-// Muscle/zone deformation from the rest pose. The numpy twin is engine/evaluate.py: keep them in step.
+// Muscle/zone deformation from the rest pose. The numpy twin is engine/deform/evaluate.py: keep them in step.
 // Per vertex: a_span = (offset, count) into u_influence, three RGBA32F texels per entry:
 //   (deformer, kind, rotation slot, weight) (D.xyz, 0) (dN.xyz, 0)
 // kind 0 ADD: p += c*D;  kind 1 BLEND: p += sum(|c| c D) / sum(|c|)  (thesis eq. 3.1);
-// kind 2 ROTATE: p += w * (R (p0 - pivot) + pivot - p0), R = rotation for the current contraction.
+// kind 2 ROTATE: p += w * (R (p0 - pivot) + pivot - p0) + vers * D, R = rotation for the current contraction,
+//   vers = 1 - cos(angle) = (3 - trace R) / 2, D the arc push (engine/deform/basis.py arc_push; 0 for most).
 #define MAX_DEFORMERS 128
 #define MAX_ROTATIONS 16
 
@@ -26,8 +27,10 @@ void deform(vec3 p0, vec3 n0, ivec2 span, out vec3 p, out vec3 n) {
             int slot = int(head.z);
             vec3 pivot = u_pivot[slot];
             // (R - I)(p0 - pivot): exactly 0 at contraction 0 (R = I), unlike R (p0 - pivot) + pivot - p0
-            mat3 turn = u_rotation[slot] - mat3(1.0);
-            add += head.w * (turn * (p0 - pivot));
+            mat3 r = u_rotation[slot];
+            mat3 turn = r - mat3(1.0);
+            float vers = 0.5 * (3.0 - (r[0][0] + r[1][1] + r[2][2]));
+            add += head.w * (turn * (p0 - pivot)) + vers * texelFetch(u_influence, t + 1).xyz;
             add_n += head.w * (turn * n0);
         } else {
             vec3 d = texelFetch(u_influence, t + 1).xyz;

@@ -6,12 +6,14 @@ in vec2 v_uv;
 
 uniform sampler2D u_diffuse_map;
 uniform sampler2D u_normal_map;
-uniform bool u_has_diffuse_map;
-uniform bool u_has_normal_map;
-uniform vec3 u_diffuse;
-uniform vec3 u_specular;
-uniform float u_shininess;
-uniform float u_opacity;
+// Every material of the mesh, uploaded once (engine/gl/renderer.py); a draw only says which one it uses.
+struct Material {
+    vec4 diffuse_opacity;     // MTL Kd, d
+    vec4 specular_shininess;  // MTL Ks, Ns
+    ivec4 maps;               // has a diffuse map, has a normal map
+};
+layout(std140) uniform Materials { Material u_materials[MAX_MATERIALS]; };
+uniform int u_material;
 uniform int u_mode;        // 0 textured + lit, 1 flat wire colour, 2 lit untextured clay
 uniform vec4 u_wire_colour;
 
@@ -27,9 +29,10 @@ void main() {
         frag_colour = u_wire_colour;
         return;
     }
+    Material mat = u_materials[u_material];
     vec3 n = normalize(v_normal);
     if (!gl_FrontFacing) n = -n;
-    if (u_has_normal_map && u_mode == 0) {
+    if (mat.maps.y != 0 && u_mode == 0) {
         vec3 t = v_tangent.xyz;
         float tl = length(t);
         if (tl > 1e-6) {
@@ -39,9 +42,9 @@ void main() {
             n = normalize(mat3(t, b, n) * m);
         }
     }
-    vec3 base = u_diffuse;
-    float alpha = u_opacity;
-    if (u_has_diffuse_map && u_mode == 0) {
+    vec3 base = mat.diffuse_opacity.rgb;
+    float alpha = mat.diffuse_opacity.a;
+    if (mat.maps.x != 0 && u_mode == 0) {
         vec4 tex = texture(u_diffuse_map, v_uv);
         base *= tex.rgb;
         alpha *= tex.a;
@@ -53,9 +56,9 @@ void main() {
     // Wrapped diffuse approximates light scattering under skin, so shadow edges stay soft.
     float wrap = max((dot(n, KEY_DIR) + 0.3) / 1.3, 0.0);
     vec3 h = normalize(KEY_DIR + v);
-    float spec = pow(max(dot(n, h), 0.0), max(u_shininess, 1.0));
+    float spec = pow(max(dot(n, h), 0.0), max(mat.specular_shininess.a, 1.0));
     float rim = pow(1.0 - max(dot(n, v), 0.0), 3.0) * max(dot(n, RIM_DIR) + 0.5, 0.0);
     vec3 colour = base * (0.16 + 0.62 * mix(key, wrap, 0.5) + 0.22 * fill * vec3(0.92, 0.96, 1.0))
-                + u_specular * spec * 0.8 + vec3(0.08) * rim;
+                + mat.specular_shininess.rgb * spec * 0.8 + vec3(0.08) * rim;
     frag_colour = vec4(pow(colour, vec3(1.0 / 1.1)), alpha);
 }

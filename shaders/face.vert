@@ -18,7 +18,12 @@ out vec2 v_uv;
 void main() {
     vec3 p;
     vec3 n;
+#ifdef PRE_DEFORMED
+    p = a_position;  // deformed already, by deform_tf.vert into the buffer bound here
+    n = a_normal;
+#else
     deform(a_position, a_normal, a_span, p, n);
+#endif
     vec4 view = u_view * vec4(p, 1.0);
     v_view_pos = view.xyz;
     mat3 rot = mat3(u_view);

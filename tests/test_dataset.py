@@ -9,6 +9,7 @@ import signal
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -114,9 +115,12 @@ def test_interrupted_dataset_keeps_whole_images_and_resumes(tmp_path):
     assert len(_labels(out)) == len(done)  # labels of what is there, written on the way out
     for path in done:
         Image.open(path).load()  # every image that exists is complete
-    result = mimika("dataset", "--out", str(out), "--size", "48x48", "--samples", "0", "--count", str(len(done) + 2))
+    # two workers each take chunks of their own, so the images present need not be the first ones
+    count = len(done) + 2
+    there = sum(1 for p in done if int(p.stem) < count)
+    result = mimika("dataset", "--out", str(out), "--size", "48x48", "--samples", "0", "--count", str(count))
     assert result.returncode == 0, result.stderr
-    assert f"2 rendered, {len(done)} already there" in result.stdout
+    assert f"{count - there} rendered, {there} already there" in result.stdout
 
 
 @pytest.mark.parametrize(
@@ -145,3 +149,229 @@ def test_ray_backend_renders_the_same_dataset(tmp_path):
     a = np.asarray(Image.open(tmp_path / "ray" / "images" / "000005.png")).astype(int)
     b = np.asarray(Image.open(tmp_path / "local" / "images" / "000005.png")).astype(int)
     assert np.abs(a - b).max() <= 2
+
+
+# -- labels: landmarks, masks, pose, passes, COCO (issue 17) ----------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def labelled(tmp_path_factory):
+    """A small dataset of the bundled head with every label and pass, rendered once for the tests below."""
+    out = tmp_path_factory.mktemp("labelled") / "ds"
+    result = mimika("dataset", "--out", str(out), "--count", "6", "--size", "160x160", "--workers", "1",
+                    "--seed", "1", "--passes", "depth,normals", "--format", "coco", "--quiet")
+    assert result.returncode == 0, result.stderr
+    return out, _labels(out), json.loads((out / "dataset.json").read_text())
+
+
+def test_visible_landmarks_fall_on_the_head_and_project_from_3d(labelled):
+    out, labels, manifest = labelled
+    names = [c["name"] for c in manifest["classes"]]
+    assert names[0] == "background" and {"skin", "brows", "upper_lip", "iris", "teeth", "ears", "neck"} <= set(names)
+    hidden = 0
+    for lab in labels:
+        mask = np.asarray(Image.open(out / lab["mask"]))
+        assert mask.shape == (160, 160) and mask.dtype == np.uint8
+        k = lab["intrinsics"]
+        p3 = np.asarray(lab["landmarks_3d"])
+        p2 = np.asarray([p[:2] for p in lab["landmarks_2d"]])
+        seen = np.asarray([p[2] for p in lab["landmarks_2d"]], dtype=bool)
+        assert p3.shape == (68, 3) and np.all(p3[:, 2] > 0)  # in front of the camera (OpenCV axes: z forward)
+        projected = np.column_stack([k["fx"] * p3[:, 0] / p3[:, 2] + k["cx"], k["fy"] * p3[:, 1] / p3[:, 2] + k["cy"]])
+        assert np.abs(projected - p2).max() < 0.01
+        rows, cols = np.floor(p2[seen, 1]).astype(int), np.floor(p2[seen, 0]).astype(int)
+        assert np.all(mask[rows, cols] > 0), lab["index"]  # every visible landmark is on the head
+        shifted = np.clip(cols + 60, 0, 159)  # the check can fail: moved sideways, points land on the backdrop
+        assert np.any(mask[rows, shifted] == 0)
+        x, y, w, h = lab["bbox"]
+        assert np.all((p2[seen] >= [x, y]) & (p2[seen] <= [x + w, y + h]))
+        hidden += int((~seen).sum())
+        # pose: a rotation whose columns are the head's axes in camera space; it carries the scene to camera
+        r = np.asarray(lab["pose"]["rotation"])
+        assert np.allclose(r @ r.T, np.eye(3), atol=1e-4) and np.linalg.det(r) > 0
+        assert r[2, 2] < -0.8  # the face (its front axis) looks back toward the camera
+        depth = np.asarray(Image.open(out / lab["depth"]["path"]), dtype=np.float64) * lab["depth"]["scale"]
+        # the depth map agrees with the points it shows: each lies within the depths of its 3×3 pixels (where
+        # skin is seen edge-on one pixel spans centimetres of depth), and mostly right at its own pixel's
+        near = np.stack([depth[np.clip(rows + a, 0, 159), np.clip(cols + b, 0, 159)]
+                         for a in (-1, 0, 1) for b in (-1, 0, 1)])
+        near = np.where(near > 0, near, np.nan)
+        z = p3[seen, 2]
+        assert np.all((z > np.nanmin(near, axis=0) - 0.5) & (z < np.nanmax(near, axis=0) + 0.5))
+        assert np.median(np.abs(depth[rows, cols] - z)) < 0.3
+        assert np.all((depth > 0) == (mask > 0))
+        normals = np.asarray(Image.open(out / lab["normals"]))
+        assert normals.shape == (160, 160, 3) and normals[mask > 0, 2].mean() > 150  # facing the camera
+    assert hidden > 0  # turned heads hide some points behind the nose or the cheek: visibility is tested
+
+
+def test_coco_keypoints_file(labelled):
+    out, labels, _ = labelled
+    coco = json.loads((out / "coco.json").read_text())
+    assert len(coco["images"]) == len(coco["annotations"]) == len(labels)
+    category = coco["categories"][0]
+    assert len(category["keypoints"]) == 68 and category["skeleton"]
+    ann = coco["annotations"][2]
+    assert len(ann["keypoints"]) == 3 * 68 and set(ann["keypoints"][2::3]) <= {1, 2}
+    assert ann["num_keypoints"] == sum(p[2] for p in labels[2]["landmarks_2d"])
+    assert coco["images"][2]["file_name"] == labels[2]["image"] and ann["bbox"] == labels[2]["bbox"]
+
+
+def test_overlay_example_draws_the_labels(labelled, tmp_path):
+    """examples/overlay_labels.py (docs/datasets.md) draws the points where the labels say, from the files alone."""
+    out, labels, _ = labelled
+    sheet = tmp_path / "sheet.png"
+    result = subprocess.run([sys.executable, str(ROOT / "examples" / "overlay_labels.py"), str(out), "--out",
+                             str(sheet), "--count", "4", "--columns", "2"], capture_output=True, text=True, cwd=ROOT)
+    assert result.returncode == 0, result.stderr
+    image = np.asarray(Image.open(sheet).convert("RGB"), dtype=int)
+    assert image.shape == (320, 320, 3)
+    x, y, seen = labels[0]["landmarks_2d"][30]  # the nose tip, visible in every view
+    assert seen and tuple(image[int(y), int(x)]) == (40, 255, 80)
+
+
+def test_dataset_pixels_equal_a_fresh_render(tmp_path):
+    """The persistent framebuffer, the label pass between images and the writer thread change no pixel: each
+    image equals a fresh renderer's picture of the same sample, rendered in another order."""
+    from engine.scene.build import load_scene
+    from game.dataset import backdrop
+    from game.dataset.worker import DatasetWorker, Job, shade
+    from game.headless import HeadlessRenderer
+
+    job = Job(scenes=(str(DEFAULT_SCENE),), identities=("{}",), config=None, seed=2, width=96, height=96,
+              samples=4, mode="textured", out=str(tmp_path), suffix=".png")
+    worker = DatasetWorker(job)
+    worker.render([0, 1, 2])
+    worker.close()
+    scene = load_scene(DEFAULT_SCENE)
+    config = load_config(None, scene.spec)
+    with HeadlessRenderer(scene, 96, 96, 4, "textured") as fresh:
+        for i in (2, 0, 1):
+            s = sample(config, scene.spec.facs, 2, i)
+            fresh.set_face(s.contractions)
+            fresh.set_view(s.view["yaw"], s.view["pitch"], s.view["distance"],
+                           backdrop.clear_colour(s.backdrop, (), (96, 96)), s.view["roll"])
+            mask = np.asarray(Image.open(tmp_path / "masks" / f"{i:06d}.png"))
+            expected = shade(fresh.render(), s, mask, backdrop.pixels(s.backdrop, (), (96, 96)))
+            assert np.array_equal(np.asarray(Image.open(tmp_path / "images" / f"{i:06d}.png")), expected), i
+
+
+def test_shading_tables_equal_the_per_pixel_gains(spec):
+    """The 256-entry tables give what multiplying every pixel gave before them (the same images as before)."""
+    from game.dataset.worker import shade
+
+    config = load_config(None, spec)
+    rng = np.random.default_rng(0)
+    pixels = rng.integers(0, 256, (32, 32, 4), dtype=np.uint8)
+    for i in range(5):
+        s = sample(config, spec.facs, 0, i)
+        gain = s.light["exposure"] * np.asarray(s.light["white_balance"], dtype=np.float32)
+        before = np.clip(pixels[..., :3].astype(np.float32) * gain + 0.5, 0, 255).astype(np.uint8)
+        assert np.array_equal(shade(pixels, s), before)
+
+
+def test_identities_are_drawn_cached_and_labelled(tmp_path):
+    from game.dataset.identity import draw
+    from game.head.params import SPECS
+
+    cfg = tmp_path / "cfg.yaml"
+    cfg.write_text("units:\n  AU12: [0.2, 1.0]\n  AU26: [0.2, 1.0]\n"
+                   "identities:\n  texture_size: 64\n  skin_tones: [[0.9, 0.7, 0.6], [0.4, 0.25, 0.2]]\n"
+                   "  eye_colours: [[0.3, 0.4, 0.6]]\n")
+    first = mimika("dataset", "--count", "4", "--size", "64x64", "--identities", "2", "--cache",
+                   str(tmp_path / "cache"), "--config", str(cfg), "--workers", "2", "--quiet",
+                   "--out", str(tmp_path / "a"))
+    assert first.returncode == 0, first.stderr
+    assert "generated 2 heads" in first.stdout
+    labels = _labels(tmp_path / "a")
+    assert [lab["identity"]["id"] for lab in labels] == [0, 1, 0, 1]
+    a, b = labels[0]["identity"], labels[1]["identity"]
+    assert a["params"] != b["params"] and a["skin_tone"] != b["skin_tone"]
+    for spec_ in SPECS:  # spread 0.8 of each range around the default
+        assert spec_.low <= a["params"][spec_.name] <= spec_.high
+    assert a == draw(load_config(cfg, load_scene_spec(DEFAULT_SCENE)).identities, 0, 0)  # a function of (seed, k)
+    assert len(list((tmp_path / "cache" / "heads").iterdir())) == 2
+    from game.dataset.run import generate_heads
+
+    scenes, generated = generate_heads([a, b], tmp_path / "cache", 1, progress=False)  # cached: none made again
+    assert generated == 0 and all(Path(p).is_file() for p in scenes)
+    one = np.asarray(Image.open(tmp_path / "a" / labels[0]["image"]), dtype=int)
+    two = np.asarray(Image.open(tmp_path / "a" / labels[1]["image"]), dtype=int)
+    assert np.abs(one - two).mean() > 3
+
+
+@pytest.mark.parametrize(
+    ("args", "fragment"),
+    [
+        (["--heads", "nope.yaml"], "--heads: scene 'nope.yaml' not found"),
+        (["--format", "tiff"], "--format: expected png, jpg and/or coco"),
+        (["--format", "png,jpg"], "--format: choose one image format"),
+        (["--passes", "albedo"], "--passes: expected depth and/or normals"),
+        (["--backgrounds", "nowhere"], "--backgrounds: folder 'nowhere' not found"),
+        (["--identities", "-1"], "--identities: must be between 0"),
+    ],
+)
+def test_identity_and_label_option_errors(tmp_path, args, fragment):
+    assert_user_error(mimika("dataset", "--out", str(tmp_path / "ds"), "--count", "2", *args), fragment)
+
+
+def test_a_scene_without_landmarks_still_makes_a_dataset(tmp_path):
+    """Any scene works as before (images, masks, AUs); without mimika's landmark names it has no 68 points."""
+    from tests.helpers import grid_scene
+
+    scene = grid_scene(tmp_path)
+    out = tmp_path / "ds"
+    result = mimika("dataset", str(scene), "--out", str(out), "--count", "2", "--size", "48x48", "--workers", "1",
+                    "--quiet", "--format", "png,coco")
+    assert result.returncode == 0, result.stderr
+    assert "lacks the landmarks the 68 points are placed by" in result.stdout
+    lab = _labels(out)[0]
+    assert lab["landmarks_2d"] is None and lab["contractions"]
+    assert (np.asarray(Image.open(out / lab["mask"])) > 0).any()
+    coco = json.loads((out / "coco.json").read_text())
+    assert set(coco["annotations"][0]["keypoints"][2::3]) == {0}
+
+
+def test_class_rule_errors_say_file_and_line(tmp_path, spec):
+    path = tmp_path / "cfg.yaml"
+    path.write_text("units:\n  AU12: [0.2, 1]\nclasses:\n  - {name: skin}\n  - {name: lips, objcts: [skin]}\n")
+    with pytest.raises(SceneError) as err:
+        load_config(path, spec)
+    assert "cfg.yaml:5: unknown key 'objcts' in class rule 2" in str(err.value)
+
+
+def test_backdrops_and_heads_scene(tmp_path):
+    """Photo backdrops replace the background pixels only; --heads takes any scene with the landmark names."""
+    photos = tmp_path / "photos"
+    photos.mkdir()
+    Image.fromarray(np.full((40, 60, 3), (250, 10, 10), np.uint8)).save(photos / "red.png")
+    cfg = tmp_path / "cfg.yaml"
+    cfg.write_text("units:\n  AU12: [0.2, 1.0]\nbackdrop:\n  images: 1.0\n")
+    out = tmp_path / "ds"
+    result = mimika("dataset", "--out", str(out), "--count", "2", "--size", "64x64", "--workers", "1", "--quiet",
+                    "--heads", str(DEFAULT_SCENE), "--backgrounds", str(photos), "--config", str(cfg))
+    assert result.returncode == 0, result.stderr
+    lab = _labels(out)[0]
+    assert lab["backdrop"]["kind"] == "image" and lab["identity"]["id"] == "scene:default"
+    image = np.asarray(Image.open(out / lab["image"]), dtype=int)
+    mask = np.asarray(Image.open(out / lab["mask"]))
+    assert (image[mask == 0][:, 0] - image[mask == 0][:, 1]).min() > 150  # red where nothing is drawn
+    assert np.abs(image[mask > 0][:, 0] - image[mask > 0][:, 1]).mean() < 120  # the head is not
+
+
+
+def test_mask_covers_what_the_colour_image_shows(tmp_path):
+    """The label pass (CPU-deformed mesh) and the colour pass (GPU-deformed) cover the same pixels: on a flat
+    backdrop without multisampling, the head's pixels are the mask's, up to a few silhouette pixels."""
+    cfg = tmp_path / "cfg.yaml"
+    cfg.write_text("units:\n  AU12: [0.5, 1.0]\n  AU26: [0.5, 1.0]\nactive: [1, 2]\n"
+                   "lighting:\n  background: [0.0, 0.001]\n")
+    out = tmp_path / "ds"
+    result = mimika("dataset", "--out", str(out), "--count", "3", "--size", "128x128", "--workers", "1", "--quiet",
+                    "--config", str(cfg))
+    assert result.returncode == 0, result.stderr
+    for lab in _labels(out):
+        image = np.asarray(Image.open(out / lab["image"]), dtype=int)
+        mask = np.asarray(Image.open(out / lab["mask"])) > 0
+        drawn = image.max(axis=2) > 0  # the backdrop is black
+        assert mask.sum() > 2000 and (mask != drawn).sum() < 0.01 * mask.sum(), lab["index"]

@@ -105,7 +105,7 @@ def test_editor_keys_mouse_screenshots_and_quit(display, tmp_path):
         time.sleep(1.5)
         xdo(display, "keyup", "q")
         raised = shot(2)
-        changed = np.abs(raised - neutral).max(axis=2) > 25
+        changed = np.abs(raised - neutral).max(axis=2) > 12  # a brow that does not crease shades gently
         assert changed.sum() > 50, "holding Q must raise the right brow"
         rows = np.nonzero(changed.any(axis=1))[0]
         assert rows.max() < 240, "only the upper face (brow) may change"
@@ -197,3 +197,103 @@ def test_edit_animate_plays_a_timeline_in_the_window(display, tmp_path):
     changed = np.abs(shots["animated"] - shots["still"]).max(axis=2) > 25
     rows = np.nonzero(changed.any(axis=1))[0]
     assert changed.sum() > 50 and rows.mean() > 160, "the animated face smiles (the lower half changes)"
+
+
+def _window(display: str, proc: subprocess.Popen) -> str:
+    window = wait_for(lambda: xdo(display, "search", "--onlyvisible", "--name", "mimika").split(), 60,
+                      "the editor window", proc)[0]
+    xdo(display, "mousemove", "--window", window, "320", "20")
+    xdo(display, "windowfocus", window)
+    time.sleep(1.0)
+    return window
+
+
+def _shooter(display: str, shots, proc: subprocess.Popen):
+    def shot() -> np.ndarray:
+        count = len(list(shots.glob("*.jpg"))) + 1
+        xdo(display, "key", "p")
+        files = wait_for(lambda: sorted(shots.glob("*.jpg")) if len(list(shots.glob("*.jpg"))) >= count
+                         else None, 60, f"screenshot {count}", proc)
+        time.sleep(0.3)
+        return np.asarray(Image.open(files[-1])).astype(np.int16)
+    return shot
+
+
+def _hold(display: str, key: str, seconds: float) -> None:
+    xdo(display, "keydown", key)
+    time.sleep(seconds)
+    xdo(display, "keyup", key)
+
+
+def test_panel_keys_and_drawing_a_zone(display, tmp_path):
+    """One editor session (its start-up is most of the cost), on a copy of the bundled scene.
+
+    The panel: Tab / Shift+Tab select a control (lip_corner_R, the fourth), PageUp raises it: only the right
+    mouth corner (image left) changes; Backspace zeroes it; `/AU12` + Enter + PageUp drives both zygomatic
+    majors through the FACS library: both corners move, and the Q typed into the filter raises no brow.
+
+    Zone drawing: Z + four clicks on the cheek + Enter appends a rectangle to the scene file (the rest of the
+    file as it was), reloaded live, listed by `mimika check` with its vertices; clicking its outline selects it."""
+    for name in ("head", "facs.yaml"):
+        (tmp_path / name).symlink_to(ROOT / "data" / name)
+    scene = tmp_path / "scene.yaml"
+    original = (ROOT / "data" / "default.yaml").read_text()
+    scene.write_text(original)
+    shots = tmp_path / "shots"
+    with editor_process(display, str(scene), "--size", "640x480", "--screenshots", str(shots),
+                        "--no-plugins") as proc:
+        window = _window(display, proc)
+        shot = _shooter(display, shots, proc)
+        neutral = shot()
+        xdo(display, "key", "--delay", "40", "--repeat", "4", "Tab")
+        xdo(display, "key", "shift+Tab")
+        xdo(display, "key", "--delay", "40", "--repeat", "12", "Prior")  # 5% of the range a press: to the top
+        raised = np.abs(shot() - neutral).max(axis=2) > 16
+        rows, cols = np.nonzero(raised)
+        assert raised.sum() > 100, "PageUp must raise the selected control (lip_corner_R)"
+        assert rows.min() > 240 and cols.max() < 330, "only the right mouth corner (image left) may change"
+        xdo(display, "key", "BackSpace")
+        time.sleep(0.3)
+        assert np.abs(shot() - neutral).max() < 12, "Backspace zeroes the selected control"
+        xdo(display, "key", "slash")
+        xdo(display, "type", "--delay", "60", "AU12q")  # while the filter is open Q types: no brow moves
+        xdo(display, "key", "BackSpace")
+        xdo(display, "key", "Return")
+        xdo(display, "key", "--delay", "40", "--repeat", "10", "Prior")  # AU12 to 0.5
+        _hold(display, "Prior", 0.5)  # and on while held, at 1 per second
+        smile = np.abs(shot() - neutral).max(axis=2) > 25
+        rows, cols = np.nonzero(smile)
+        assert smile.sum() > 100, "AU12 at PageUp must change the face"
+        assert rows.min() > 240, "a smile moves only the lower face (not the brow Q would raise)"
+        assert (cols < 300).sum() > 20 and (cols > 340).sum() > 20, "both mouth corners move"
+        xdo(display, "key", "x")
+
+        xdo(display, "key", "z")
+        for x, y in [(253, 253), (293, 253), (293, 287), (253, 287)]:
+            xdo(display, "mousemove", "--window", window, str(x), str(y))
+            xdo(display, "click", "1")
+            time.sleep(0.2)
+        xdo(display, "key", "Return")
+        wait_for(lambda: "drawn_1" in scene.read_text(), 30, "the zone in the YAML", proc)
+        time.sleep(1.0)  # the scene watcher polls 4 times a second
+        xdo(display, "key", "n")
+        time.sleep(0.3)
+        xdo(display, "mousemove", "--window", window, "273", "253")  # on the top edge of its outline
+        xdo(display, "click", "1")
+        time.sleep(0.5)
+        out, err = quit_editor(display, proc)
+    assert proc.returncode == 0 and "Traceback" not in err, err
+    assert "selected AU12" in err
+    saved = scene.read_text()
+    head, muscles = original.split("# --- muscles", 1)
+    assert saved.startswith(head.rstrip("\n") + "\n") and saved.endswith("# --- muscles" + muscles), \
+        "the zone goes at the end of zones:, every other line stays"
+    assert "  - name: drawn_1\n    shape: rectangle\n" in saved
+    assert "keys: {increase: U, decrease: J}" in saved
+    assert "scene reloaded: drawn_1" in err and "selected zone drawn_1" in err
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    check = subprocess.run([sys.executable, "-m", "game", "check", str(scene)], capture_output=True, text=True,
+                           env=env, timeout=120)
+    assert check.returncode == 0, check.stderr
+    line = next(ln for ln in check.stdout.splitlines() if "drawn_1" in ln)
+    assert int(re.search(r"(\d+) vertices", line).group(1)) > 20, line

@@ -60,7 +60,8 @@ def test_image_changes_only_around_the_moving_zone(app_and_renderer, zone, value
     inside = diff[rows, cols]
     outside = diff.copy()
     outside[rows, cols] = 0
-    assert (inside > 12).sum() > 40, f"{zone} at {value} should visibly change its region"
+    # > 6, not more: a zone that does not crease changes the shading gently (a fold made > 12 easy)
+    assert (inside > 6).sum() > 40, f"{zone} at {value} should visibly change its region"
     assert (outside > 12).sum() == 0, f"{zone} changed pixels outside its region"
 
 

@@ -104,6 +104,29 @@ def test_rigged_scenes_check_render_and_export(rigged, name, tmp_path):
     assert export.returncode == 0, export.stderr
 
 
+@pytest.mark.parametrize("name", list(HEADS))
+def test_every_rigged_muscle_reaches_as_far_as_on_the_reference_rig(rigged, name):
+    """game.rig.calibrate: on any head a muscle at contraction 1 moves the skin as far, in the head's own
+    proportion, as it does on ICT where the tables are tuned (or is left alone where landmarks are far off)."""
+    from engine.scene.build import load_scene
+    from game.rig import standard
+    from game.rig.calibrate import GAIN_LIMITS, reaches
+
+    marks = yaml.safe_load(rigged[name].with_name(f"{name}_landmarks.yaml").read_text())
+    ict = yaml.safe_load(HEADS["ict"][1].read_text())
+    scale = (np.linalg.norm(np.subtract(marks["eye_R_outer"], marks["eye_L_outer"]))
+             / np.linalg.norm(np.subtract(ict["eye_R_outer"], ict["eye_L_outer"])))
+    found = reaches(load_scene(rigged[name]))
+    ratios = {m: found[m] / (standard.REACH_CM[standard.right_name(m)] * scale) for m in found
+              if standard.right_name(m) in standard.REACH_CM}
+    assert len(ratios) >= 20
+    calibrated = [r for r in ratios.values() if 1 / GAIN_LIMITS[1] < r < 1 / GAIN_LIMITS[0]]
+    assert len(calibrated) >= 0.9 * len(ratios), ratios
+    # one factor for every muscle: the rig's scale (from the registration) is not exactly the eye distance's
+    middle = float(np.median(calibrated))
+    assert 0.8 < middle < 1.25 and all(abs(r / middle - 1.0) < 0.05 for r in calibrated), ratios
+
+
 def test_gaze_and_lids_only_where_the_head_has_eyes(rigged):
     with_eyes = yaml.safe_load(rigged["ict"].read_text())
     without = yaml.safe_load(rigged["lee_perry_smith"].read_text())

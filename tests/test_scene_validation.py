@@ -97,3 +97,86 @@ def test_landmark_points_resolve_and_unknown_landmark_fails(tmp_path):
     bad = text.replace("at: top_left", "at: top_lft")
     message = error_of(tmp_path, bad)
     assert "unknown landmark 'top_lft'" in message and "did you mean 'top_left'" in message
+
+
+def test_every_error_of_a_file_is_reported_at_once_in_file_order(tmp_path):
+    """A copied scene: the OBJ (line 2), a zone's keys and range (lines 6-9), a missing landmarks file (line 16)
+    and a FACS file (line 17) — one run names them all, in the order they appear, each as file:line."""
+    text = (GRID_SCENE.replace("  obj: grid.obj", "  obj: models/grid.obj")
+            .replace("  - name: rect\n", "  - name: rect\n    colour: red\n    range: [1, -1]\n")
+            .replace("decrease: F}", "decrease: QQ}")
+            + "landmarks: marks.yaml\naction_units: library/facs.yaml\n")
+    path = grid_scene(tmp_path, text)
+    with pytest.raises(SceneError) as info:
+        load_scene_spec(path)
+    lines = str(info.value).splitlines()
+    assert [line.split(": ", 1)[0].rsplit(":", 1)[-1] for line in lines] == ["2", "6", "7", "14", "18", "19"]
+    assert "models/grid.obj" in lines[0] and "not found" in lines[0]
+    assert "unknown key 'colour'" in lines[1] and "reversed" in lines[2] and "'QQ' is not a key name" in lines[3]
+    assert "marks.yaml" in lines[4] and "library/facs.yaml" in lines[5]
+    assert all(line.startswith(f"{path}:") for line in lines)
+
+
+def test_deformers_that_select_nothing_are_all_reported(tmp_path):
+    far = "[[5, 5, -0.2], [6, 5, -0.2], [6, 6, 0.6], [5, 6, 0.6]]"
+    text = (GRID_SCENE.replace("[[-0.5, 0.2, -0.2], [0.5, 0.2, -0.2], [0.5, 0.8, 0.6], [-0.5, 0.8, 0.6]]", far)
+            .replace("[[0.0, -0.6, -0.2], [0.7, -0.6, -0.2], [0.7, 0.5, 0.6], [0.0, 0.5, 0.6]]", far))
+    message = error_of(tmp_path, text)
+    assert [line.split(":")[-2] for line in message.splitlines()] == ["5", "13"]
+
+
+def test_a_long_list_of_errors_is_cut_at_the_limit(tmp_path):
+    from engine.core.errors import SceneErrors
+
+    bad = "".join(f"  - name: z{i}\n    shape: rectangle\n    rate: fast\n"
+                  f"    corners: [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]]\n" for i in range(30))
+    path = grid_scene(tmp_path, GRID_SCENE.replace("zones:\n", "zones:\n" + bad))
+    with pytest.raises(SceneErrors) as info:
+        load_scene_spec(path)
+    lines = str(info.value).splitlines()
+    assert len(info.value.errors) == 30 and len(lines) == SceneErrors.LIMIT + 1
+    assert lines[-1] == "... and 10 more errors (fix these first)"
+    assert lines[0].endswith(":7: 'rate' must be a number, got 'fast'")
+
+
+def test_paths_resolve_against_the_scene_folder_not_the_working_directory(tmp_path, monkeypatch):
+    (tmp_path / "scenes").mkdir()
+    path = grid_scene(tmp_path / "scenes")
+    write(tmp_path / "scenes" / "marks.yaml", "top_left: [-0.5, 0.8, 0.6]\n")
+    path.write_text("landmarks: marks.yaml\n" + GRID_SCENE)
+    monkeypatch.chdir(tmp_path)
+    spec = load_scene_spec(Path("scenes") / "scene.yaml")
+    assert spec.obj_path == (tmp_path / "scenes" / "grid.obj").resolve() and spec.landmarks["top_left"]
+
+
+def test_check_prints_each_error_on_its_own_line_and_exits_2(tmp_path, capsys):
+    from game.cli import main
+
+    text = GRID_SCENE.replace("  obj: grid.obj", "  obj: missing.obj").replace("    keys: {increase: Q",
+                                                                                "    keyz: {increase: Q")
+    code = main(["check", str(grid_scene(tmp_path, text))])
+    err = capsys.readouterr().err.splitlines()
+    assert code == 2 and len(err) == 2 and all(line.startswith("mimika: ") for line in err)
+    assert "missing.obj" in err[0] and "did you mean 'keys'" in err[1] and "Traceback" not in "".join(err)
+
+
+def test_the_default_camera_target_is_on_the_face_not_inside_the_head(tmp_path):
+    import numpy as np
+
+    from engine.ecs.runtime import make_app
+    from engine.ecs.world import camera
+    from engine.geometry.camera import front_target
+    from tests.conftest import ROOT
+
+    ball = np.random.default_rng(3).normal(size=(4000, 3))
+    ball /= np.linalg.norm(ball, axis=1, keepdims=True)
+    target = front_target(ball * [1.0, 1.3, 1.1], np.eye(3), 3.0)
+    assert np.allclose(target, [0.0, 0.0, 1.1], atol=0.02)  # the front pole, not the centre
+    path = write(tmp_path / "head.yaml", f"mesh:\n  obj: {ROOT}/data/head/head.obj\n  draw: [skin]\n")
+    app = make_app(load_scene(path))
+    try:
+        cam = camera()
+        front = cam.target @ cam.frame[2]
+        assert front > 9.0, f"the target lies on the face's front (depth {front:.1f} cm; the box centre is ~1 cm)"
+    finally:
+        app.stop()

@@ -1,13 +1,19 @@
-"""Declarative checks for YAML mappings: unknown keys, types, ranges — each error with file:line."""
+"""Declarative checks for YAML mappings: unknown keys, types, ranges — each error with file:line.
+
+A mapping reports every bad key at once (``SceneErrors``), so a copied file is fixed in one pass, not one
+error per run; ``Ctx.attempt`` lets a caller go on after a failed part and gather the rest.
+"""
 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
-from engine.core.errors import SceneError, did_you_mean
+from engine.core.errors import SceneError, SceneErrors, did_you_mean
 from engine.core.yamlio import LineDict, LineList
 
 
@@ -35,6 +41,17 @@ class PointRef:
 
 
 @dataclass(frozen=True)
+class FileRef:
+    """A file a scene names, resolved against the scene file's folder. ``stamp`` (mtime, size) makes a file
+    edited on disk compare unequal, so hot reload rebuilds what reads it."""
+
+    path: Path
+    text: str  # as written, for messages
+    line: int = field(default=0, compare=False)
+    stamp: tuple[int, int] = (0, 0)
+
+
+@dataclass(frozen=True)
 class Field:
     """One key of a mapping. ``kind`` is a name from ``CHECKERS``; ``extra`` passes options to the checker."""
 
@@ -46,13 +63,41 @@ class Field:
 
 
 class Ctx:
-    """Where we are: the file, for messages."""
+    """Where we are: the file, for messages; ``errors`` gathers what ``attempt`` blocks raised."""
+
+    errors: list[SceneError] | None = None
 
     def __init__(self, file: str) -> None:
         self.file = file
+        self.errors = []
 
     def fail(self, message: str, line: int) -> SceneError:
         return SceneError(message, self.file, line)
+
+    @property
+    def folder(self) -> Path:
+        return Path(self.file).parent
+
+    @contextmanager
+    def attempt(self, anchor: int | None = None) -> Iterator[None]:
+        """Run a part of the file's checks; a SceneError it raises is kept (``raise_gathered`` reports them all)
+        instead of ending the checks. ``anchor``: the line of this file that a failure in another file (one it
+        names) sorts by."""
+        try:
+            yield
+        except SceneError as exc:
+            if self.errors is None:
+                raise
+            for error in exc.errors if isinstance(exc, SceneErrors) else [exc]:
+                if error.where != self.file or not error.line:
+                    error.anchor = anchor if anchor is not None else error.line or 0
+                self.errors.append(error)
+
+    def raise_gathered(self) -> None:
+        """Raise what ``attempt`` gathered, in file order (one error as itself); nothing when all passed."""
+        if self.errors:
+            errors, self.errors = self.errors, []
+            raise SceneErrors.of(errors, self.file)
 
 
 def _type_name(value: Any) -> str:
@@ -87,7 +132,9 @@ def _number(ctx: Ctx, key: str, value: Any, line: int, extra: dict[str, Any], in
         raise ctx.fail(f"'{key}' must be a finite number, got {value}", line)
     low, high = extra.get("min"), extra.get("max")
     if low is not None and value < low or high is not None and value > high:
-        raise ctx.fail(f"'{key}' must be between {low} and {high}, got {value}", line)
+        bound = (f"between {low:g} and {high:g}" if low is not None and high is not None
+                 else f"at least {low:g}" if low is not None else f"at most {high:g}")
+        raise ctx.fail(f"'{key}' must be {bound}, got {value}", line)
     if extra.get("positive") and value <= 0:
         raise ctx.fail(f"'{key}' must be greater than 0, got {value}", line)
     return int(value) if integer else float(value)
@@ -157,6 +204,25 @@ def _str_list(ctx: Ctx, key: str, value: Any, line: int, extra: dict[str, Any]) 
     return [_str(ctx, key, item, value.line_of(i), extra) for i, item in enumerate(value)]
 
 
+def _path(ctx: Ctx, key: str, value: Any, line: int, extra: dict[str, Any]) -> FileRef:
+    """A file relative to the scene file's folder, which must exist (so ``check`` reports it in file order)."""
+    text = _str(ctx, key, value, line, {})
+    try:
+        path = (ctx.folder / text).resolve()
+        found = path.is_file()
+    except (OSError, ValueError) as exc:  # too long, a NUL byte
+        raise ctx.fail(f"'{key}' path '{text[:80]}' cannot be used: {exc}", line) from None
+    if not found:
+        problem = "is a folder, not a file" if path.is_dir() else "not found"
+        raise ctx.fail(f"'{key}' file '{text}' {problem} (looked for {path}; paths are relative to the scene "
+                       "file's folder)", line)
+    suffixes: tuple[str, ...] = extra.get("suffixes", ())
+    if suffixes and path.suffix.lower() not in suffixes:
+        raise ctx.fail(f"'{key}' must be a {', '.join(suffixes)} file, got '{text}'", line)
+    st = path.stat()
+    return FileRef(path, text, line, (st.st_mtime_ns, st.st_size))
+
+
 def _bool(ctx: Ctx, key: str, value: Any, line: int, extra: dict[str, Any]) -> bool:
     if not isinstance(value, bool):
         raise ctx.fail(f"'{key}' must be true or false, got {_type_name(value)}", line)
@@ -197,6 +263,15 @@ def _sources(ctx: Ctx, key: str, value: Any, line: int, extra: dict[str, Any]) -
     return value
 
 
+def _feather(ctx: Ctx, key: str, value: Any, line: int, extra: dict[str, Any]) -> float | str:
+    """A number (checked against ``extra``) or 'auto'."""
+    if value == "auto":
+        return "auto"
+    if isinstance(value, str):
+        raise ctx.fail(f"'{key}' must be a number or 'auto', got '{value}'", line)
+    return _number(ctx, key, value, line, extra)
+
+
 Checker = Callable[[Ctx, str, Any, int, dict[str, Any]], Any]
 
 CHECKERS: dict[str, Checker] = {
@@ -210,6 +285,8 @@ CHECKERS: dict[str, Checker] = {
     "str": _str,
     "str_list": _str_list,
     "bool": _bool,
+    "path": _path,
+    "feather": _feather,
     "mapping": _mapping,
     "list": _list,
     "scalar": _scalar,
@@ -222,25 +299,43 @@ POINT_FIELDS = {
 }
 
 
-def check_mapping(ctx: Ctx, node: Any, fields: dict[str, Field], what: str) -> dict[str, Any]:
-    """Validate ``node`` against ``fields``; return a plain dict with defaults filled in."""
+def check_mapping(ctx: Ctx, node: Any, fields: dict[str, Field], what: str,
+                  partial: dict[str, Any] | None = None) -> dict[str, Any]:
+    """Validate ``node`` against ``fields``; return a plain dict with defaults filled in.
+
+    Every bad key of the mapping is reported at once, in file order (a ``SceneErrors`` when more than one).
+    ``partial``, when given, receives the values that did pass (a bad key's value is None), so a caller can
+    go on checking the rest after the error.
+    """
     if not isinstance(node, LineDict):
         line = getattr(node, "line", 1) or 1
         raise ctx.fail(f"{what} must be a mapping, got {_type_name(node)}", line)
+    errors: list[SceneError] = []
     for key in node:
         if key not in fields:
-            raise ctx.fail(
+            errors.append(ctx.fail(
                 f"unknown key '{key}' in {what}{did_you_mean(key, fields)}; allowed: {', '.join(fields)}",
                 node.line_of(key),
-            )
+            ))
     out: dict[str, Any] = {}
     for key, spec in fields.items():
         if key not in node:
             if spec.required:
-                raise ctx.fail(f"{what} is missing the required key '{key}' ({spec.doc})", node.line)
+                errors.append(ctx.fail(f"{what} is missing the required key '{key}' ({spec.doc})", node.line))
             out[key] = spec.default
             continue
-        out[key] = CHECKERS[spec.kind](ctx, key, node[key], node.line_of(key), spec.extra)
+        try:
+            out[key] = CHECKERS[spec.kind](ctx, key, node[key], node.line_of(key), spec.extra)
+        except SceneErrors as exc:
+            errors.extend(exc.errors)
+            out[key] = None
+        except SceneError as exc:
+            errors.append(exc)
+            out[key] = None
+    if partial is not None:
+        partial.update(out)
+    if errors:
+        raise SceneErrors.of(errors, ctx.file)
     out["__line__"] = node.line
     out["__lines__"] = dict(node.key_lines)
     return out

@@ -41,6 +41,14 @@ class _Loader(yaml.SafeLoader):
     pass
 
 
+# libyaml's parser keeps the same marks (line numbers) and ~10x faster; the pure-Python loader stays for files
+# that fail, so every error reads exactly the same with or without libyaml.
+_FastLoader: type | None = None
+if getattr(yaml, "__with_libyaml__", False):
+    class _FastLoader(yaml.CSafeLoader):  # type: ignore[no-redef]
+        pass
+
+
 def _construct_mapping(loader: _Loader, node: yaml.MappingNode) -> LineDict:
     loader.flatten_mapping(node)
     result = LineDict()
@@ -64,8 +72,10 @@ def _construct_sequence(loader: _Loader, node: yaml.SequenceNode) -> LineList:
     return result
 
 
-_Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
-_Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_SEQUENCE_TAG, _construct_sequence)
+for _loader in (_Loader, _FastLoader):
+    if _loader is not None:
+        _loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
+        _loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_SEQUENCE_TAG, _construct_sequence)
 
 
 def load_yaml(path: Path) -> Any:
@@ -80,6 +90,19 @@ def load_yaml(path: Path) -> Any:
 
 
 def parse_yaml(text: str, path: Path | str) -> Any:
+    if _FastLoader is not None and not yaml.reader.Reader.NON_PRINTABLE.search(text):
+        loader = _FastLoader(text)
+        loader.name = str(path)
+        try:
+            return loader.get_single_data()
+        except (SceneError, yaml.YAMLError):
+            pass  # the Python loader below reports it
+        finally:
+            loader.dispose()
+    return _parse_python(text, path)
+
+
+def _parse_python(text: str, path: Path | str) -> Any:
     try:
         loader = _Loader(text)  # the reader rejects control characters here, before any parsing
     except yaml.reader.ReaderError as exc:

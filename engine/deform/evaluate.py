@@ -141,7 +141,8 @@ def _linear(ops: _Operators, c: np.ndarray, start: np.ndarray,
 
 def _rotations(rest: np.ndarray, normals: np.ndarray | None, influence: Influence, ops: _Operators,
                c: np.ndarray, add: np.ndarray, add_n: np.ndarray | None) -> None:
-    """Adds each ROTATE entry's w · (R(p0 − pivot) + pivot − p0) (and its normal change) in place."""
+    """Adds each ROTATE entry's w · (R(p0 − pivot) + pivot − p0) (plus vers φ · D, the arc push of
+    engine.deform.basis.arc_push; and its normal change) in place."""
     rt = ops.rotate
     if not rt.any():
         return
@@ -154,7 +155,12 @@ def _rotations(rest: np.ndarray, normals: np.ndarray | None, influence: Influenc
     # (R − I)(p0 − pivot), not R(p0 − pivot) + pivot − p0: the same number, but exactly 0 when R = I, so a zero
     # contraction is the rest pose to the last bit (the other form leaves rounding noise of ~1e-17)
     turn = mats - np.eye(3)
-    add += _scatter(p, w * np.einsum("kij,kj->ki", turn[slot], rel), size).ravel()
+    move = w * np.einsum("kij,kj->ki", turn[slot], rel)
+    push = influence.delta[rt]
+    if push.any():  # arc rotations: the radial push times vers φ = (3 − trace R) / 2
+        vers = 0.5 * (3.0 - np.trace(mats, axis1=1, axis2=2))
+        move += vers[slot][:, None] * push
+    add += _scatter(p, move, size).ravel()
     if add_n is not None and normals is not None:
         add_n += _scatter(p, w * np.einsum("kij,kj->ki", turn[slot], normals[p]), size).ravel()
 

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from engine.core.numeric import normalize
-from engine.deform.basis import ADD, BLEND, ROTATE, Basis
+from engine.deform.basis import ADD, BLEND, ROTATE, Basis, arc_push
 from engine.geometry.mesh import face_normal_sums
 
 MAX_DEFORMERS = 128
@@ -100,7 +100,8 @@ def pack(
             rotations.append(Rotation(m, basis.pivot, basis.axis, basis.angle))
             k = basis.count
             pos, w = basis.index, basis.weight
-            d = np.zeros((k, 3))
+            # ROTATE entries have no displacement of their own; D holds the arc push (× vers φ), if any
+            d = arc_push(rest[pos], w, basis.pivot, basis.axis, basis.angle) if basis.arc else np.zeros((k, 3))
             dn = np.zeros((k, 3))
         else:
             assert basis.delta is not None

@@ -22,6 +22,7 @@ import numpy as np
 from engine.core.log import log
 from engine.core.schema import Ctx, Field, PointRef
 from engine.deform.basis import Basis
+from engine.deform.spread import SurfaceGraph, surface_graph
 from engine.geometry.mesh import MeshData
 
 ENTRY_POINT_GROUP = "mimika.deformers"
@@ -53,6 +54,7 @@ class BuildContext(Ctx):
     default_objects: list[str]
     zone_objects: dict[str, np.ndarray] = field(default_factory=dict)  # flat OBJ objects used as zone corners
     _coords: dict[tuple[str, ...], tuple] = field(default_factory=dict, repr=False, compare=False)
+    _graphs: dict[tuple[str, ...], tuple] = field(default_factory=dict, repr=False, compare=False)
 
     def point(self, ref: PointRef) -> np.ndarray:
         return np.asarray(ref.resolve(self.landmarks, self.file), dtype=np.float64)
@@ -76,6 +78,16 @@ class BuildContext(Ctx):
             cached = (index, self.to_frame(self.mesh.rest[index]), self.mesh.rest)
             self._coords[key] = cached
         return cached[0], cached[1]
+
+    def surface(self, objects: list[str] | None) -> SurfaceGraph:
+        """The surface graph of these objects (default: the selectable ones), built once per mesh."""
+        key = tuple(objects or self.default_objects)
+        cached = self._graphs.get(key)
+        if cached is None or cached[1] is not self.mesh.rest:
+            graph = surface_graph(self.mesh.rest, self.mesh.triangles, self.candidates(objects))
+            cached = (graph, self.mesh.rest)
+            self._graphs[key] = cached
+        return cached[0]
 
     def to_frame(self, points: np.ndarray) -> np.ndarray:
         # A contiguous matrix: matmul with a transposed 3x3 view is ~5x slower on (N, 3) arrays.

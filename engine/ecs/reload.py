@@ -29,8 +29,9 @@ class ReloadStatus:
 
 
 def dependencies(spec: SceneSpec) -> list[Path]:
-    """The scene file and every file it names whose edits should reload it (landmarks, FACS libraries)."""
-    files = [spec.path]
+    """The scene file and every file it names whose edits should reload it (landmarks, FACS libraries, the files
+    deformers read such as painted weights)."""
+    files = [spec.path, *spec.files]
     raw = spec.raw
     if isinstance(raw.get("landmarks"), str):
         files.append(spec.path.parent / raw["landmarks"])

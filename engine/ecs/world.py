@@ -25,7 +25,7 @@ from engine.ecs.components import (
     component_for,
 )
 from engine.face.facs import Facs, Fail
-from engine.geometry.camera import OrbitCamera
+from engine.geometry.camera import OrbitCamera, front_target
 from engine.scene.build import Scene
 from engine.scene.spec import DeformerSpec
 
@@ -45,7 +45,7 @@ def populate(app: App, scene: Scene) -> None:
     cam = spec.camera
     drawn = mesh.positions_of([g.part for g in mesh.groups])
     target = (np.asarray(cam.target.resolve(spec.landmarks, str(spec.path))) if cam.target is not None
-              else 0.5 * (mesh.rest[drawn].min(axis=0) + mesh.rest[drawn].max(axis=0)))
+              else front_target(mesh.rest[drawn], mesh.frame, mesh.size))
     esper.create_entity(Camera(OrbitCamera(mesh.frame, target, mesh.size, cam.yaw, cam.pitch, cam.distance,
                                            cam.fov)))
 

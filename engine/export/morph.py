@@ -97,8 +97,9 @@ def build_targets(influence: Influence, rest: np.ndarray, normals: np.ndarray, n
             s, v = _sin_scale(rot.angle), _vers_scale(rot.angle)
             targets.append(_merge(name, m, SINE, p, s * w * (rel @ kk.T), s * w * (n0 @ kk.T), angle=rot.angle))
             k2 = kk @ kk
-            targets.append(_merge(f"{name}#versine", m, VERSINE, p, v * w * (rel @ k2.T), v * w * (n0 @ k2.T),
-                                  angle=rot.angle))
+            push = influence.delta[rows].astype(np.float64)  # the arc push, per unit versine (0 for most)
+            targets.append(_merge(f"{name}#versine", m, VERSINE, p, v * (w * (rel @ k2.T) + push),
+                                  v * w * (n0 @ k2.T), angle=rot.angle))
             continue
         delta = influence.delta[rows].astype(np.float64)
         dnormal = influence.dnormal[rows].astype(np.float64)

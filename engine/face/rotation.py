@@ -74,8 +74,8 @@ def rotation_axis(params: dict[str, Any], ctx: BuildContext, default_row: int) -
 
 
 def rotation_basis(params: dict[str, Any], ctx: BuildContext, index: np.ndarray, weight: np.ndarray, pivot, axis,
-              angle_deg: float) -> Basis:
-    basis = Basis.rotation(index, weight, pivot, axis, np.radians(angle_deg))
+                   angle_deg: float, arc: bool = False) -> Basis:
+    basis = Basis.rotation(index, weight, pivot, axis, np.radians(angle_deg), arc)
     if basis.count == 0:
         raise ctx.fail("the rotation moves no vertex (check its points, weights and 'objects')", params["__line__"])
     return basis

@@ -21,7 +21,7 @@ def _block(name: str, values: Mapping[str, float], indent: str) -> list[str]:
     return lines
 
 
-def _trim_end(lines: list[str], start: int, end: int) -> int:
+def trim_end(lines: list[str], start: int, end: int) -> int:
     """Move ``end`` back over blank and comment lines: they belong to what follows."""
     while end > start and (not lines[end - 1].strip() or lines[end - 1].lstrip().startswith("#")):
         end -= 1
@@ -67,10 +67,10 @@ def save_expression(path: Path | str, name: str, values: Mapping[str, float]) ->
     if name in section:
         start = section.line_of(name) - 1
         siblings = [ln - 1 for ln in section.key_lines.values() if ln - 1 > start]
-        end = _trim_end(lines, start + 1, min(siblings) if siblings else sec_end)
+        end = trim_end(lines, start + 1, min(siblings) if siblings else sec_end)
         lines[start:end] = block
     else:
-        end = _trim_end(lines, sec_start, sec_end)
+        end = trim_end(lines, sec_start, sec_end)
         lines[end:end] = block
     new_text = "\n".join(lines) + "\n"
     check = parse_yaml(new_text, path)  # never write a file we could not read back

@@ -42,6 +42,7 @@ class OrbitCamera:
     distance: float = 1.6
     fov: float = 30.0
     home: dict = field(default_factory=dict)
+    roll: float = 0.0  # degrees about the viewing axis: the picture turns counter-clockwise (datasets vary it)
 
     def __post_init__(self) -> None:
         self.home = {"yaw": self.yaw, "pitch": self.pitch, "distance": self.distance, "target": self.target.copy()}
@@ -57,7 +58,11 @@ class OrbitCamera:
         return self.target + self.distance * self.size * direction
 
     def view(self) -> np.ndarray:
-        return look_at(self.eye(), self.target, self.frame[1])
+        m = look_at(self.eye(), self.target, self.frame[1])
+        if self.roll:
+            c, s = math.cos(math.radians(self.roll)), math.sin(math.radians(self.roll))
+            m = np.array([[c, -s, 0, 0], [s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) @ m
+        return m
 
     def projection(self, aspect: float) -> np.ndarray:
         d = self.distance * self.size
@@ -74,3 +79,18 @@ class OrbitCamera:
         view = self.view()
         scale = 2.0 * self.distance * self.size * math.tan(math.radians(self.fov) / 2) / max(viewport_height, 1)
         self.target = self.target - view[0, :3] * dx_pixels * scale - view[1, :3] * dy_pixels * scale
+
+
+def front_target(points: np.ndarray, frame: np.ndarray, size: float) -> np.ndarray:
+    """The default point a camera looks at: the middle of the points' box seen from the front, on the front-most
+    surface there (the face, not the box's centre, which lies inside the head: ~10 cm behind ICT's face)."""
+    coords = points @ np.ascontiguousarray(frame.T)
+    centre = 0.5 * (coords.min(axis=0) + coords.max(axis=0))
+    across = np.hypot(coords[:, 0] - centre[0], coords[:, 1] - centre[1])
+    radius = 0.03 * size
+    near = across <= radius
+    while not near.any():  # a hole in the middle (a mask, a ring): widen until some surface is met
+        radius *= 2.0
+        near = across <= radius
+    centre[2] = coords[near, 2].max()
+    return centre @ frame

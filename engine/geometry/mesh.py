@@ -48,9 +48,13 @@ class MeshData:
             return np.zeros(0, dtype=np.int64)
         if len(set(parts)) == 1:
             return self.part_positions[parts[0]]  # already sorted and unique
-        # sort + neighbour test, not np.unique: numpy 2.x's hash-based unique is ~50x slower here (benchmarks/)
-        merged = np.sort(np.concatenate([self.part_positions[p] for p in parts]))
-        return merged[np.concatenate([[True], merged[1:] != merged[:-1]])]
+        return sorted_unique(np.concatenate([self.part_positions[p] for p in parts]))
+
+
+def sorted_unique(values: np.ndarray) -> np.ndarray:
+    """np.unique by sorting: numpy 2.x's hash-based unique is several times slower on index arrays."""
+    ordered = np.sort(values)
+    return ordered[np.concatenate(([True], ordered[1:] != ordered[:-1]))] if len(ordered) else ordered
 
 
 def face_normal_sums(positions: np.ndarray, triangles: np.ndarray) -> np.ndarray:
@@ -73,7 +77,7 @@ def build_mesh(obj: ObjData, draw: list[str], up: str, front: str) -> MeshData:
     part_positions: dict[str, np.ndarray] = {}
     for name, part in obj.parts.items():
         v = np.asarray(part.corners_v, dtype=np.int64)
-        part_positions[name] = np.unique(v)
+        part_positions[name] = sorted_unique(v)
         if name not in draw:
             continue
         t = np.asarray(part.corners_vt, dtype=np.int64)
@@ -87,11 +91,18 @@ def build_mesh(obj: ObjData, draw: list[str], up: str, front: str) -> MeshData:
             group_tris.append(tri)
     cv = np.concatenate(corner_v)
     ct = np.concatenate(corner_t)
-    pairs = np.stack([cv, ct], axis=1)
-    unique_pairs, inverse = np.unique(pairs, axis=0, return_inverse=True)
-    inverse = inverse.ravel()
-    vertex_pos = unique_pairs[:, 0]
-    uv_index = unique_pairs[:, 1]
+    # one render vertex per distinct (position, uv) pair, in (position, uv) order: a 1-D key and a sort, ~10x
+    # faster than np.unique(axis=0) on the pairs
+    span = int(ct.max(initial=-1)) + 2
+    keys = cv * span + (ct + 1)
+    order = np.argsort(keys, kind="stable")
+    ordered = keys[order]
+    fresh = np.concatenate(([True], ordered[1:] != ordered[:-1])) if len(ordered) else np.zeros(0, bool)
+    inverse = np.empty(len(keys), np.int64)
+    inverse[order] = np.cumsum(fresh) - 1
+    unique_keys = ordered[fresh]
+    vertex_pos = unique_keys // span
+    uv_index = unique_keys % span - 1
     uvs = obj.uvs if len(obj.uvs) else np.zeros((1, 2))
     vertex_uv = np.where(uv_index[:, None] >= 0, uvs[np.clip(uv_index, 0, None)], 0.0).astype(np.float32)
 
@@ -108,7 +119,7 @@ def build_mesh(obj: ObjData, draw: list[str], up: str, front: str) -> MeshData:
         first += count
     indices = inverse.astype(np.uint32)
     tangents = vertex_tangents(rest[vertex_pos], vertex_uv, normals[vertex_pos], indices.reshape(-1, 3))
-    drawn = np.unique(cv)
+    drawn = sorted_unique(cv)
     lo, hi = rest[drawn].min(axis=0), rest[drawn].max(axis=0)
     return MeshData(
         rest=rest,

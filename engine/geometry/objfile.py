@@ -7,6 +7,7 @@ applies); texture seams become several render vertices sharing one position inde
 from __future__ import annotations
 
 import math
+import warnings as pywarnings
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -75,7 +76,199 @@ def read_obj(path: Path) -> ObjData:
         raise SceneError("OBJ file not found", path) from None
     except OSError as exc:
         raise SceneError(f"cannot read OBJ file: {exc.strerror}", path) from None
+    fast = _read_obj_blocks(path, text)
+    if fast is not None:
+        return fast
+    return _read_obj_lines(path, text)
 
+
+def _finish(path: Path, positions: np.ndarray, uvs: np.ndarray, parts: dict[str, ObjPart],
+            mtllibs: list[tuple[str, int]], warnings: list[str], degenerate: int) -> ObjData:
+    if degenerate:
+        warnings.append(f"{path}: skipped {degenerate} degenerate triangle(s) that repeat a vertex")
+    if not len(positions) or not any(p.materials for p in parts.values()):
+        raise SceneError("OBJ file has no faces (expected 'v' and 'f' lines)", path)
+    materials: dict[str, Material] = {}
+    for lib, line_no in mtllibs:
+        materials.update(read_mtl(path.parent / lib, path, line_no, warnings))
+    return ObjData(path=path, positions=positions, uvs=uvs.reshape(-1, 2), parts=parts, materials=materials,
+                   warnings=warnings)
+
+
+_OTHER_LINE_BREAKS = "\x0b\x0c\x1c\x1d\x1e\x85\u2028\u2029"
+_SPACE = np.zeros(256, bool)
+_SPACE[[9, 10, 13, 32]] = True
+
+
+def _tokens(block: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Where each whitespace-separated token of a byte block starts, and the block's line of each token."""
+    space = _SPACE[block]
+    starts = np.flatnonzero(~space & np.concatenate(([True], space[:-1])))
+    return starts, np.searchsorted(np.flatnonzero(block == 10), starts)
+
+
+def _parse(text: bytes, dtype: type) -> np.ndarray | None:
+    """Whitespace-separated numbers; None at a token that is not one (numpy warns or raises there)."""
+    with pywarnings.catch_warnings():
+        pywarnings.simplefilter("error")
+        try:
+            return np.fromstring(text, dtype=dtype, sep=" ")
+        except (ValueError, DeprecationWarning):
+            return None
+
+
+def _numbers(block: np.ndarray, lines: int, width: int) -> np.ndarray | None:
+    """A (lines, width) table from a block of lines that all hold the same count >= width of numbers (more: w,
+    vertex colours, ignored); None when a line differs or a token is not a number."""
+    if lines == 0:
+        return np.zeros((0, width))
+    _, line_of = _tokens(block)
+    counts = np.bincount(line_of, minlength=lines)
+    if counts.min() != counts.max() or counts[0] < width:
+        return None
+    values = _parse(block.tobytes(), np.float64)
+    if values is None:
+        return None
+    if len(values) != counts.sum():
+        return None
+    return np.ascontiguousarray(values.reshape(lines, int(counts[0]))[:, :width])
+
+
+def _read_obj_blocks(path: Path, text: str) -> ObjData | None:
+    """The line reader's result for well-formed files, each kind of line (v, vt, f) parsed as one numpy block:
+    no Python per line. None when anything is unusual; the line reader then says what and where."""
+    if text.count("\r") != text.count("\r\n") or any(c in text for c in _OTHER_LINE_BREAKS):
+        return None  # line breaks str.splitlines knows but a newline scan does not: keep the line numbers right
+    data = np.frombuffer(text.encode("utf-8") + b"\n\0\0\0", np.uint8)
+    ends = np.flatnonzero(data == 10)
+    starts = np.concatenate(([0], ends[:-1] + 1))
+    c0, c1, c2 = data[starts], data[starts + 1], data[starts + 2]
+    if np.any(_SPACE[c0] & (c0 != 10) & (c0 != 13)) or b"\\\n" in data.tobytes():
+        return None  # indented lines, continuations: the line reader
+    is_v = (c0 == ord("v")) & (c1 == 32)
+    is_vt = (c0 == ord("v")) & (c1 == ord("t")) & (c2 == 32)
+    is_f = (c0 == ord("f")) & (c1 == 32)
+    vn_vp = (c0 == ord("v")) & ((c1 == ord("n")) | (c1 == ord("p"))) & _SPACE[c2]
+    if np.any(((c0 == ord("v")) & ~is_v & ~is_vt & ~vn_vp) | ((c0 == ord("f")) & ~is_f)):
+        return None  # 'v' or 'f' without numbers, a tab after the tag: the line reader explains or parses them
+    lengths = ends - starts + 1
+    blanked = data.copy()
+    blanked[starts[is_v | is_vt | is_f]] = 32  # the tags become spaces, so a block is numbers only
+    blanked[starts[is_vt] + 1] = 32
+
+    def block(mask: np.ndarray) -> np.ndarray:
+        return blanked[:len(data) - 3][np.repeat(mask, lengths)[:len(data) - 3]]
+
+    positions = _numbers(block(is_v), int(is_v.sum()), 3)
+    uvs = _numbers(block(is_vt), int(is_vt.sum()), 2) if is_vt.any() else np.zeros((0, 2))
+    if positions is None or uvs is None:
+        return None
+    if not np.all(np.isfinite(positions)) or np.abs(positions).max(initial=0.0) > MAX_COORDINATE:
+        return None
+    if not np.all(np.isfinite(uvs)) or np.abs(uvs).max(initial=0.0) > MAX_COORDINATE:
+        return None
+    f_lines = np.flatnonzero(is_f)
+    corners = _face_corners(block(is_f), len(f_lines), len(positions), len(uvs))
+    if corners is None:
+        return None
+    vi, ti, per_face = corners
+    # which o/g/usemtl applies to each face: the last one before it in the file
+    named_by_o = "\no " in "\n" + text
+    named_by_g = not named_by_o and "\ng " in "\n" + text
+    candidates = np.flatnonzero(np.isin(c0, np.frombuffer(b"ogum", np.uint8)))
+    raw = data.tobytes()
+    current_name: str | None = None
+    material = ""
+    mtllibs: list[tuple[str, int]] = []
+
+    def key() -> tuple[str, str]:
+        name = current_name or (material if not (named_by_o or named_by_g) and material else "default")
+        return name, material
+
+    key_ids: dict[tuple[str, str], int] = {key(): 0}
+    state_lines, state_keys = [-1], [0]
+    for line in candidates.tolist():
+        tag, _, rest = raw[starts[line]:ends[line]].decode("utf-8", errors="replace").strip().partition(" ")
+        rest = rest.strip()
+        if tag == "o" and named_by_o or tag == "g" and named_by_g:
+            current_name = rest or "default"
+        elif tag == "usemtl":
+            material = rest
+        elif tag == "mtllib":
+            mtllibs.append((rest, line + 1))
+            continue
+        else:
+            continue
+        state_lines.append(line)
+        state_keys.append(key_ids.setdefault(key(), len(key_ids)))
+    face_key = np.asarray(state_keys)[np.searchsorted(np.asarray(state_lines), f_lines, side="right") - 1]
+    # fan triangulation of every face at once
+    first = np.concatenate(([0], np.cumsum(per_face)[:-1]))
+    fan = per_face - 2
+    tri_face = np.repeat(np.arange(len(per_face)), fan)
+    k = np.arange(len(tri_face)) - np.repeat(np.cumsum(fan) - fan, fan) + 1
+    base = first[tri_face]
+    corner = np.stack([base, base + k, base + k + 1], axis=1)
+    tv, tt = vi[corner], ti[corner]
+    good = (tv[:, 0] != tv[:, 1]) & (tv[:, 1] != tv[:, 2]) & (tv[:, 0] != tv[:, 2])
+    tri_key = face_key[tri_face]
+    parts: dict[str, ObjPart] = {}
+    names = {kk: kid for kk, kid in key_ids.items()}
+    materials_of = np.array([mat for (_, mat) in names], dtype=object)
+    part_of_key = np.array([name for (name, _) in names], dtype=object)
+    used = np.unique(face_key)
+    first_face = {int(kid): int(np.argmax(face_key == kid)) for kid in used}
+    for kid in sorted(first_face, key=first_face.get):  # parts in the order of their first face
+        name = part_of_key[kid]
+        if name not in parts:
+            parts[name] = ObjPart(name, int(f_lines[first_face[kid]]) + 1)
+    tri_part = np.array([list(parts).index(n) if n in parts else -1 for n in part_of_key], np.int64)[tri_key]
+    for index, part in enumerate(parts.values()):
+        sel = np.flatnonzero(good & (tri_part == index))  # file order, as the line reader appends them
+        part.corners_v = tv[sel].ravel().tolist()
+        part.corners_vt = tt[sel].ravel().tolist()
+        part.materials = materials_of[tri_key[sel]].tolist()
+    return _finish(path, positions, uvs, parts, mtllibs, [], int(len(good) - good.sum()))
+
+
+def _face_corners(block: np.ndarray, faces: int, n_v: int,
+                  n_vt: int) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+    """Position and texture index (0-based, -1 without) per face corner, and the corners per face; None for
+    anything the line reader must explain (mixed forms, out-of-range or malformed indices)."""
+    if faces == 0:
+        return np.zeros(0, np.int64), np.zeros(0, np.int64), np.zeros(0, np.int64)
+    token_at, line_of = _tokens(block)
+    per_face = np.bincount(line_of, minlength=faces)
+    slashes = np.flatnonzero(block == 47)
+    per_token = np.bincount(np.searchsorted(token_at, slashes, side="right") - 1, minlength=len(token_at))
+    if per_face.min() < 3 or per_token.min() != per_token.max() or per_token[0] > 2:
+        return None  # mixed forms (v and v/vt in one file), too few corners
+    fields = int(per_token[0]) + 1
+    if fields == 3 and b"//" in block.tobytes():  # v//vn: no texture index, 0 for the reader below
+        text = block.tobytes().replace(b"//", b"/0/").replace(b"/", b" ")
+    else:
+        spaced = block.copy()
+        spaced[slashes] = 32
+        text = spaced.tobytes()
+    values = _parse(text, np.int64)  # integers: 5x faster than parsing them as floats
+    if values is None or len(values) != len(token_at) * fields:
+        return None
+    table = values.astype(np.int64).reshape(len(token_at), fields)
+    v = table[:, 0]
+    vi = np.where(v > 0, v - 1, n_v + v)
+    if np.any(v == 0) or vi.min() < 0 or vi.max() >= n_v:
+        return None
+    ti = np.full(len(vi), -1, np.int64)
+    if fields >= 2:
+        t = table[:, 1]
+        ti = np.where(t > 0, t - 1, np.where(t < 0, n_vt + t, -1))
+        if np.any((t != 0) & ((ti < 0) | (ti >= n_vt))):
+            return None
+    return vi, ti, per_face
+
+
+def _read_obj_lines(path: Path, text: str) -> ObjData:
+    """The line-by-line reader: any file, exact errors with file:line."""
     positions: list[list[float]] = []
     uvs: list[list[float]] = []
     parts: dict[str, ObjPart] = {}
@@ -150,22 +343,8 @@ def read_obj(path: Path) -> ObjData:
                 part.corners_v.append(vi)
                 part.corners_vt.append(ti)
             part.materials.append(mat)
-    if degenerate:
-        warnings.append(f"{path}: skipped {degenerate} degenerate triangle(s) that repeat a vertex")
-    if not positions or not any(p.materials for p in parts.values()):
-        raise SceneError("OBJ file has no faces (expected 'v' and 'f' lines)", path)
-
-    materials: dict[str, Material] = {}
-    for lib, line_no in mtllibs:
-        materials.update(read_mtl(path.parent / lib, path, line_no, warnings))
-    return ObjData(
-        path=path,
-        positions=np.asarray(positions, dtype=np.float64),
-        uvs=np.asarray(uvs, dtype=np.float64).reshape(-1, 2),
-        parts=parts,
-        materials=materials,
-        warnings=warnings,
-    )
+    return _finish(path, np.asarray(positions, dtype=np.float64).reshape(-1, 3), np.asarray(uvs, dtype=np.float64),
+                   parts, mtllibs, warnings, degenerate)
 
 
 def read_mtl(path: Path, obj_path: Path, obj_line: int, warnings: list[str]) -> dict[str, Material]:

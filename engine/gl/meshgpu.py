@@ -6,12 +6,14 @@ Upload happens once per mesh (vertices) and once per selection (influence); a fr
 from __future__ import annotations
 
 import ctypes
+import io
 from pathlib import Path
 
 import numpy as np
 from PIL import Image
 from pyglet import gl
 
+from engine.core.cache import cached, key_of
 from engine.deform.influence import Influence
 from engine.geometry.mesh import MeshData
 
@@ -36,14 +38,33 @@ def upload(buf: int, data: np.ndarray, usage: int = gl.GL_STATIC_DRAW) -> None:
     gl.glBindBuffer(gl.GL_COPY_WRITE_BUFFER, 0)
 
 
-def load_texture(path: Path, warnings: list[str], srgb_flip: bool = True) -> int | None:
-    """An RGBA8 mipmapped texture, rows flipped for OBJ's bottom-left UV origin; None on failure."""
+_CACHE_FORMAT = b"mimika-rgba-1"
+
+
+def decode_image(path: Path, cache: Path | None = None) -> np.ndarray:
+    """The image as (H, W, 4) uint8 RGBA, bottom row first (OBJ's UV origin). With ``cache`` (a folder, see
+    engine.core.cache) the decoded pixels are kept under the file's content hash."""
+    data = Path(path).read_bytes()
+
+    def decode() -> dict[str, np.ndarray]:
+        with Image.open(io.BytesIO(data)) as img:
+            return {"rgba": np.asarray(img.convert("RGBA"), dtype=np.uint8)[::-1].copy()}
+
+    rgba = cached(cache, key_of(_CACHE_FORMAT, data), decode)["rgba"]
+    if rgba.dtype != np.uint8 or rgba.ndim != 3 or rgba.shape[2] != 4:  # a sound entry of another shape
+        rgba = decode()["rgba"]
+    return rgba
+
+
+def load_texture(path: Path, warnings: list[str], cache: Path | None = None) -> tuple[int | None, bool]:
+    """An RGBA8 mipmapped texture, rows flipped for OBJ's bottom-left UV origin, and whether any texel is
+    see-through (alpha < 1: lash cards, occlusion shells are blended); (None, False) on failure."""
     try:
-        with Image.open(path) as img:
-            rgba = np.asarray(img.convert("RGBA"), dtype=np.uint8)[::-1].copy()
-    except (OSError, ValueError) as exc:
+        rgba = decode_image(path, cache)
+    except (OSError, ValueError, Image.DecompressionBombError) as exc:
         warnings.append(f"{path}: cannot read texture ({exc}); using a flat material")
-        return None
+        return None, False
+    translucent = int(rgba[..., 3].min()) < 255
     tex = _gen(gl.glGenTextures)
     gl.glBindTexture(gl.GL_TEXTURE_2D, tex)
     h, w = rgba.shape[:2]
@@ -54,13 +75,14 @@ def load_texture(path: Path, warnings: list[str], srgb_flip: bool = True) -> int
     gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_LINEAR)
     gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_WRAP_S, gl.GL_REPEAT)
     gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_WRAP_T, gl.GL_REPEAT)
-    return tex
+    return tex, translucent
 
 
 class GpuMesh:
     ATTRIBUTES = ("a_position", "a_normal", "a_uv", "a_tangent", "a_span")
 
-    def __init__(self, mesh: MeshData, warnings: list[str]) -> None:
+    def __init__(self, mesh: MeshData, warnings: list[str], cache: Path | None = None) -> None:
+        """``cache``: the folder for decoded textures (see decode_image), or None."""
         self.mesh = mesh
         vp = mesh.vertex_pos
         self.vertex_count = len(vp)
@@ -76,15 +98,20 @@ class GpuMesh:
         self._vaos: dict[int, int] = {}
         self.influence_tbo = _gen(gl.glGenBuffers)
         self.influence_texture = _gen(gl.glGenTextures)
+        self.influence_version = -1
         self.upload_influence(None)
         self.textures: dict[str, tuple[int | None, int | None]] = {}
+        self.see_through: set[str] = set()  # materials whose diffuse map has alpha < 1 somewhere
         for group in mesh.groups:
             mat = group.material
             if mat.name in self.textures:
                 continue
-            diffuse = load_texture(mat.diffuse_map, warnings) if mat.diffuse_map else None
-            normal = load_texture(mat.normal_map, warnings) if mat.normal_map else None
+            diffuse, translucent = (load_texture(mat.diffuse_map, warnings, cache) if mat.diffuse_map
+                                    else (None, False))
+            normal = load_texture(mat.normal_map, warnings, cache)[0] if mat.normal_map else None
             self.textures[mat.name] = (diffuse, normal)
+            if translucent:
+                self.see_through.add(mat.name)
 
     def vao_for(self, program_id: int) -> int:
         """One VAO per program, bound by the attribute locations that program kept."""
@@ -111,6 +138,7 @@ class GpuMesh:
 
     def upload_influence(self, influence: Influence | None) -> None:
         """The once-per-selection upload: per-vertex spans and the packed entries."""
+        self.influence_version += 1  # what was deformed with the old influence is stale now
         if influence is None:
             spans = np.zeros((self.vertex_count, 2), np.int32)
             texels = np.zeros((3, 4), np.float32)

@@ -21,7 +21,8 @@ def shader_source(name: str) -> str:
 class Program:
     """A linked GLSL program. Raw GL because pyglet's uniform introspection rejects ``samplerBuffer``."""
 
-    def __init__(self, sources: dict[int, tuple[str, str]]) -> None:
+    def __init__(self, sources: dict[int, tuple[str, str]], varyings: list[str] | None = None) -> None:
+        """``varyings``: vertex outputs captured by transform feedback, interleaved in one buffer."""
         self.id = gl.glCreateProgram()
         shaders = []
         for stage, (name, source) in sources.items():
@@ -37,6 +38,11 @@ class Program:
                 raise RuntimeError(f"shader {name} failed to compile:\n{_log(shader, gl.glGetShaderInfoLog)}")
             gl.glAttachShader(self.id, shader)
             shaders.append(shader)
+        if varyings:
+            names = [ctypes.create_string_buffer(v.encode()) for v in varyings]
+            array = (ctypes.POINTER(gl.GLchar) * len(names))(
+                *(ctypes.cast(n, ctypes.POINTER(gl.GLchar)) for n in names))
+            gl.glTransformFeedbackVaryings(self.id, len(names), array, gl.GL_INTERLEAVED_ATTRIBS)
         gl.glLinkProgram(self.id)
         ok = gl.GLint()
         gl.glGetProgramiv(self.id, gl.GL_LINK_STATUS, ctypes.byref(ok))
@@ -64,9 +70,22 @@ def _log(handle: int, getter) -> str:
     return buf.value.decode(errors="replace")
 
 
-def load_program(vertex: str, fragment: str) -> Program:
-    return Program({gl.GL_VERTEX_SHADER: (vertex, shader_source(vertex)),
-                    gl.GL_FRAGMENT_SHADER: (fragment, shader_source(fragment))})
+def load_program(vertex: str, fragment: str, defines: dict[str, int] | None = None) -> Program:
+    """``defines`` become ``#define NAME VALUE`` lines after each stage's ``#version`` (array sizes)."""
+    return Program({gl.GL_VERTEX_SHADER: (vertex, _define(shader_source(vertex), defines)),
+                    gl.GL_FRAGMENT_SHADER: (fragment, _define(shader_source(fragment), defines))})
+
+
+def load_feedback_program(vertex: str, varyings: list[str]) -> Program:
+    """A vertex-only program whose outputs ``varyings`` are captured (rasterisation off while it runs)."""
+    return Program({gl.GL_VERTEX_SHADER: (vertex, shader_source(vertex))}, varyings)
+
+
+def _define(source: str, defines: dict[str, int] | None) -> str:
+    if not defines:
+        return source
+    version, _, rest = source.partition("\n")
+    return "\n".join([version, *(f"#define {k} {v}" for k, v in defines.items()), rest])
 
 
 class Uniforms:
@@ -104,6 +123,12 @@ class Uniforms:
         if loc >= 0:
             data = np.ascontiguousarray(value, dtype=np.float32)
             gl.glUniformMatrix4fv(loc, 1, gl.GL_TRUE, data.ctypes.data_as(ctypes.POINTER(gl.GLfloat)))
+
+    def block(self, name: str, binding: int) -> None:
+        """Bind the uniform block ``name`` to a buffer binding point (no-op if the program has none)."""
+        index = gl.glGetUniformBlockIndex(self.program.id, name.encode())
+        if index != gl.GL_INVALID_INDEX:
+            gl.glUniformBlockBinding(self.program.id, index, binding)
 
     def int(self, name: str, value: int) -> None:
         loc = self.location(name)

@@ -3,38 +3,138 @@
 from __future__ import annotations
 
 import ctypes
+from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 from pyglet import gl
 
 from engine.geometry.mesh import MeshData
+from engine.geometry.objfile import Material
 from engine.gl.meshgpu import GpuMesh, _buffer, _gen, upload
-from engine.gl.program import Uniforms, load_program
+from engine.gl.program import Program, Uniforms, load_feedback_program, load_program
 
 INFLUENCE_UNIT, DIFFUSE_UNIT, NORMAL_UNIT = 0, 1, 2
+MATERIALS_BINDING = 3  # uniform buffer binding point of the material table (0 is pyglet's WindowBlock: the 2D HUD)
 ZONE_COLOURS = [(0.95, 0.35, 0.25), (0.25, 0.75, 0.95), (0.35, 0.9, 0.35), (0.95, 0.8, 0.2), (0.8, 0.4, 0.95),
                 (0.95, 0.55, 0.75), (0.5, 0.95, 0.85), (0.9, 0.9, 0.9)]
 
 
+@dataclass
+class Batch:
+    """One draw: consecutive draw groups that share a material (eyes, ears), with what it needs bound."""
+
+    material: int  # index into the material table
+    diffuse: int | None
+    normal: int | None
+    first: int
+    count: int
+    blend_textured: bool  # see-through in textured mode (opacity < 1 or a diffuse map with alpha)
+    blend_flat: bool  # see-through in clay mode (opacity < 1)
+
+
+def material_table(materials: list[Material], maps: list[tuple[bool, bool]]) -> np.ndarray:
+    """The std140 array of shaders/face.frag's ``Material``: diffuse+opacity, specular+shininess, map flags."""
+    table = np.zeros((max(len(materials), 1), 12), np.float32)
+    for i, (mat, (diffuse, normal)) in enumerate(zip(materials, maps, strict=True)):
+        table[i, :4] = (*mat.diffuse, mat.opacity if mat.opacity > 0.0 else 0.15)
+        table[i, 4:8] = (*mat.specular, mat.shininess)
+        table[i, 8:12].view(np.int32)[:] = (int(diffuse), int(normal), 0, 0)
+    return table
+
+
+def _bind_units(program: Program, u: Uniforms) -> None:
+    """Texture units and the material block of one build of the face shaders."""
+    u.block("Materials", MATERIALS_BINDING)
+    program.use()
+    u.int("u_influence", INFLUENCE_UNIT)
+    u.int("u_diffuse_map", DIFFUSE_UNIT)
+    u.int("u_normal_map", NORMAL_UNIT)
+    program.stop()
+
+
+def _set_deformation(program: Program, u: Uniforms, deformation: tuple[np.ndarray, ...] | None) -> None:
+    if deformation is None:
+        return
+    program.use()
+    u.floats("u_contraction", deformation[0])
+    u.mat3s("u_rotation", deformation[1])
+    u.vec3s("u_pivot", deformation[2])
+    program.stop()
+
+
 class Renderer:
-    def __init__(self, mesh: MeshData, warnings: list[str], double_sided: bool = False) -> None:
+    def __init__(self, mesh: MeshData, warnings: list[str], double_sided: bool = False,
+                 cache: Path | None = None) -> None:
         self.mesh = mesh
         self.double_sided = double_sided
-        self.gpu = GpuMesh(mesh, warnings)
-        self.face = load_program("face.vert", "face.frag")
+        self.gpu = GpuMesh(mesh, warnings, cache)
+        self.batches, materials, maps = self._batches()
+        sizes = {"MAX_MATERIALS": max(len(materials), 1)}
+        # Two builds of the face shader: deforming per vertex (frames where a contraction moves), and drawing
+        # positions deformed once into a buffer by transform feedback (frames where nothing moved: the muscle
+        # loop is most of a frame's vertex work, and at 1M vertices on a software GPU most of the frame).
+        self.face = load_program("face.vert", "face.frag", sizes)
         self.face_u = Uniforms(self.face)
+        self._sizes = sizes
+        self.still: Program | None = None  # built on the first still frame: a one-frame render never needs it
+        # the per-material values go up once, not per frame: a draw sets one index
+        self._materials_ubo = _gen(gl.glGenBuffers)
+        table = material_table(materials, maps)
+        gl.glBindBuffer(gl.GL_UNIFORM_BUFFER, self._materials_ubo)
+        gl.glBufferData(gl.GL_UNIFORM_BUFFER, table.nbytes, table.ctypes.data, gl.GL_STATIC_DRAW)
+        gl.glBindBuffer(gl.GL_UNIFORM_BUFFER, 0)
+        _bind_units(self.face, self.face_u)
         self.overlay = load_program("overlay.vert", "overlay.frag")
         self.overlay_u = Uniforms(self.overlay)
-        self.face.use()
-        self.face_u.int("u_influence", INFLUENCE_UNIT)
-        self.face_u.int("u_diffuse_map", DIFFUSE_UNIT)
-        self.face_u.int("u_normal_map", NORMAL_UNIT)
-        self.face.stop()
+        self._deformation: tuple[np.ndarray, ...] | None = None  # the last set_deformation's arrays
+        self._moved = True  # the last set_deformation changed something: deform per vertex this frame
+        self._captured = (-2, None)  # (influence version, deformation) the buffer holds
         self._overlay_vao = _gen(gl.glGenVertexArrays)
         self._overlay_vbo = _buffer(np.zeros((1, 3), np.float32), gl.GL_DYNAMIC_DRAW)
         self._overlays: list[tuple[int, int]] = []  # (first vertex, count) per zone polygon
         self._highlight_ebo = _buffer(np.zeros(1, np.uint32), gl.GL_DYNAMIC_DRAW)
         self._highlight_count = 0
+
+    def _make_still(self) -> None:
+        """The still-frame parts: the PRE_DEFORMED face program, the feedback program, the captured buffer."""
+        self.still = load_program("face.vert", "face.frag", {**self._sizes, "PRE_DEFORMED": 1})
+        self.still_u = Uniforms(self.still)
+        self.feedback = load_feedback_program("deform_tf.vert", ["tf_position", "tf_normal"])
+        self.feedback_u = Uniforms(self.feedback)
+        _bind_units(self.still, self.still_u)
+        _bind_units(self.feedback, self.feedback_u)
+        # deformed position + normal per render vertex (24 bytes), read by the still program's VAO
+        self._deformed = _buffer(np.zeros((self.gpu.vertex_count, 6), np.float32), gl.GL_DYNAMIC_COPY)
+        self._still_vao = self.gpu.vao_for(self.still.id)
+        gl.glBindVertexArray(self._still_vao)
+        gl.glBindBuffer(gl.GL_ARRAY_BUFFER, self._deformed)
+        for name, offset in ((b"a_position", 0), (b"a_normal", 12)):
+            loc = gl.glGetAttribLocation(self.still.id, name)
+            if loc >= 0:
+                gl.glVertexAttribPointer(loc, 3, gl.GL_FLOAT, gl.GL_FALSE, 24, ctypes.c_void_p(offset))
+        gl.glBindVertexArray(0)
+
+    def _batches(self) -> tuple[list[Batch], list[Material], list[tuple[bool, bool]]]:
+        materials: list[Material] = []
+        maps: list[tuple[bool, bool]] = []
+        index: dict[str, int] = {}
+        batches: list[Batch] = []
+        for group in self.mesh.groups:
+            mat = group.material
+            diffuse, normal = self.gpu.textures.get(mat.name, (None, None))
+            if mat.name not in index:
+                index[mat.name] = len(materials)
+                materials.append(mat)
+                maps.append((diffuse is not None, normal is not None))
+            last = batches[-1] if batches else None
+            if last is not None and last.material == index[mat.name] and last.first + last.count == group.first:
+                last.count += group.count
+                continue
+            flat = mat.opacity < 0.999
+            batches.append(Batch(index[mat.name], diffuse, normal, group.first, group.count,
+                                 flat or mat.name in self.gpu.see_through, flat))
+        return batches, materials, maps
 
     def set_highlight(self, positions: np.ndarray) -> None:
         """Mark the render vertices of these welded positions, drawn as points when selection is shown."""
@@ -43,12 +143,37 @@ class Renderer:
         self._highlight_count = len(vertices)
 
     def set_deformation(self, contractions: np.ndarray, rotations: np.ndarray, pivots: np.ndarray) -> None:
-        """The per-frame upload: O(deformers) numbers, never vertex arrays."""
-        self.face.use()
-        self.face_u.floats("u_contraction", contractions)
-        self.face_u.mat3s("u_rotation", rotations)
-        self.face_u.vec3s("u_pivot", pivots)
-        self.face.stop()
+        """The per-frame upload: O(deformers) numbers, never vertex arrays, and only when they changed."""
+        new = tuple(np.array(a, dtype=np.float32) for a in (contractions, rotations, pivots))
+        old = self._deformation
+        self._moved = old is None or any(a.shape != b.shape or not np.array_equal(a, b)
+                                         for a, b in zip(new, old, strict=True))
+        if not self._moved:
+            return
+        self._deformation = new
+        _set_deformation(self.face, self.face_u, new)
+
+    def _capture(self) -> None:
+        """Deform every render vertex once into the buffer (no rasterisation), if it does not hold this face."""
+        key = (self.gpu.influence_version, self._deformation)
+        if self._captured[0] == key[0] and self._captured[1] is key[1]:
+            return
+        if self.still is None:
+            self._make_still()
+        _set_deformation(self.feedback, self.feedback_u, self._deformation)
+        self.feedback.use()
+        self.gpu.bind_influence(INFLUENCE_UNIT)
+        gl.glBindVertexArray(self.gpu.vao_for(self.feedback.id))
+        gl.glEnable(gl.GL_RASTERIZER_DISCARD)
+        gl.glBindBufferBase(gl.GL_TRANSFORM_FEEDBACK_BUFFER, 0, self._deformed)
+        gl.glBeginTransformFeedback(gl.GL_POINTS)
+        gl.glDrawArrays(gl.GL_POINTS, 0, self.gpu.vertex_count)
+        gl.glEndTransformFeedback()
+        gl.glBindBufferBase(gl.GL_TRANSFORM_FEEDBACK_BUFFER, 0, 0)
+        gl.glDisable(gl.GL_RASTERIZER_DISCARD)
+        gl.glBindVertexArray(0)
+        self.feedback.stop()
+        self._captured = key
 
     def set_overlays(self, polygons: list[np.ndarray]) -> None:
         """Zone shapes as convex polygons in mesh space (drawn as fans plus outlines)."""
@@ -77,67 +202,72 @@ class Renderer:
         else:  # the far side of a closed head is hidden anyway: not shading it saves about a third of a frame
             gl.glEnable(gl.GL_CULL_FACE)
             gl.glCullFace(gl.GL_BACK)
-        gl.glEnable(gl.GL_BLEND)
+        # opaque draws replace what is behind them: blending them would give the same pixels at a cost
+        gl.glDisable(gl.GL_BLEND)
         gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
-        self.face.use()
-        self.face_u.mat4("u_view", view)
-        self.face_u.mat4("u_projection", projection)
+        if self._moved or self._deformation is None:
+            program, self._u, vao = self.face, self.face_u, self.gpu.vao_for(self.face.id)
+        else:  # nothing moved since the last frame: draw the captured positions
+            self._capture()
+            program, self._u, vao = self.still, self.still_u, self._still_vao
+        self._moved = False  # until set_deformation sees new values
+        program.use()
+        self._u.mat4("u_view", view)
+        self._u.mat4("u_projection", projection)
         self.gpu.bind_influence(INFLUENCE_UNIT)
-        gl.glBindVertexArray(self.gpu.vao_for(self.face.id))
+        gl.glBindBufferBase(gl.GL_UNIFORM_BUFFER, MATERIALS_BINDING, self._materials_ubo)
+        gl.glBindVertexArray(vao)
+        self._bound: dict[int, int | None] = {}
         if mode == "wireframe":
-            self.face_u.int("u_mode", 2)
-            self._draw_groups(transparent=False)
+            opaque = [b for b in self.batches if not b.blend_flat]
+            self._u.int("u_mode", 2)
+            self._draw_batches(opaque)
             gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
             gl.glEnable(gl.GL_POLYGON_OFFSET_LINE)
             gl.glPolygonOffset(-1.0, -1.0)
-            self.face_u.int("u_mode", 1)
-            self.face_u.vec("u_wire_colour", (0.1, 0.12, 0.14, 1.0))
-            self._draw_groups(transparent=False)
+            self._u.int("u_mode", 1)
+            self._u.vec("u_wire_colour", (0.1, 0.12, 0.14, 1.0))
+            self._draw_batches(opaque)
             gl.glDisable(gl.GL_POLYGON_OFFSET_LINE)
             gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_FILL)
         else:
-            self.face_u.int("u_mode", 0 if mode == "textured" else 2)
-            self._draw_groups(transparent=False)
-            gl.glDepthMask(gl.GL_FALSE)
-            self._draw_groups(transparent=True)
-            gl.glDepthMask(gl.GL_TRUE)
+            textured = mode == "textured"
+            self._u.int("u_mode", 0 if textured else 2)
+            see_through = [b for b in self.batches if (b.blend_textured if textured else b.blend_flat)]
+            self._draw_batches([b for b in self.batches if b not in see_through])
+            if see_through:  # the transparent pass only when something is see-through
+                gl.glEnable(gl.GL_BLEND)
+                gl.glDepthMask(gl.GL_FALSE)
+                self._draw_batches(see_through)
+                gl.glDepthMask(gl.GL_TRUE)
+        gl.glEnable(gl.GL_BLEND)
         if show_selection and self._highlight_count:
             self._draw_highlight()
         gl.glBindVertexArray(0)
-        self.face.stop()
+        program.stop()
         gl.glDisable(gl.GL_CULL_FACE)
         if show_zones and self._overlays:
             self._draw_overlays(view, projection)
 
     def _draw_highlight(self) -> None:
         """The selected vertices as points, deformed by the same shader as the skin."""
-        self.face_u.int("u_mode", 1)
-        self.face_u.vec("u_wire_colour", (1.0, 0.85, 0.1, 1.0))
+        self._u.int("u_mode", 1)
+        self._u.vec("u_wire_colour", (1.0, 0.85, 0.1, 1.0))
         gl.glPointSize(4.0)
         gl.glBindBuffer(gl.GL_ELEMENT_ARRAY_BUFFER, self._highlight_ebo)
         gl.glDrawElements(gl.GL_POINTS, self._highlight_count, gl.GL_UNSIGNED_INT, None)
         gl.glPointSize(1.0)
         gl.glBindBuffer(gl.GL_ELEMENT_ARRAY_BUFFER, self.gpu.index_buffer)
 
-    def _draw_groups(self, transparent: bool) -> None:
-        for group in self.mesh.groups:
-            mat = group.material
-            diffuse, normal = self.gpu.textures.get(mat.name, (None, None))
-            if (mat.opacity < 0.999) != transparent:
-                continue
-            self.face_u.vec("u_diffuse", mat.diffuse)
-            self.face_u.vec("u_specular", mat.specular)
-            self.face_u.float("u_shininess", mat.shininess)
-            self.face_u.float("u_opacity", mat.opacity if mat.opacity > 0.0 else 0.15)
-            self.face_u.int("u_has_diffuse_map", diffuse is not None)
-            self.face_u.int("u_has_normal_map", normal is not None)
-            if diffuse is not None:
-                gl.glActiveTexture(gl.GL_TEXTURE0 + DIFFUSE_UNIT)
-                gl.glBindTexture(gl.GL_TEXTURE_2D, diffuse)
-            if normal is not None:
-                gl.glActiveTexture(gl.GL_TEXTURE0 + NORMAL_UNIT)
-                gl.glBindTexture(gl.GL_TEXTURE_2D, normal)
-            self.gpu.draw_group(group.first, group.count)
+    def _draw_batches(self, batches: list[Batch]) -> None:
+        for batch in batches:
+            self._u.int("u_material", batch.material)
+            for unit, texture in ((DIFFUSE_UNIT, batch.diffuse), (NORMAL_UNIT, batch.normal)):
+                if texture is not None and self._bound.get(unit) != texture:
+                    gl.glActiveTexture(gl.GL_TEXTURE0 + unit)
+                    gl.glBindTexture(gl.GL_TEXTURE_2D, texture)
+                    self._bound[unit] = texture
+            self.gpu.draw_group(batch.first, batch.count)
 
     def _draw_overlays(self, view: np.ndarray, projection: np.ndarray) -> None:
         self.overlay.use()
@@ -157,6 +287,11 @@ class Renderer:
 
     def delete(self) -> None:
         self.gpu.delete()
-        for buf in (self._overlay_vbo, self._highlight_ebo):
+        bufs = [self._overlay_vbo, self._highlight_ebo, self._materials_ubo]
+        if self.still is not None:
+            bufs.append(self._deformed)
+            for program in (self.still, self.feedback):
+                program.delete()
+        for buf in bufs:
             gl.glDeleteBuffers(1, ctypes.byref(gl.GLuint(buf)))
         gl.glDeleteVertexArrays(1, ctypes.byref(gl.GLuint(self._overlay_vao)))

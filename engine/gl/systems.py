@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from engine.core.cache import cache_beside
 from engine.deform.evaluate import rotation_uniforms
 from engine.ecs.app import App, System
 from engine.ecs.components import DeformState, RenderSettings, SceneState, Viewport
@@ -88,7 +89,8 @@ def add_gl_systems(app: App) -> Renderer:
     """Create the renderer for the app's scene and add the GL systems; needs a current GL context."""
     scene = app.get(SceneState).scene
     known = len(scene.warnings)
-    renderer = Renderer(scene.mesh, scene.warnings, double_sided=scene.spec.double_sided)
+    renderer = Renderer(scene.mesh, scene.warnings, double_sided=scene.spec.double_sided,
+                        cache=cache_beside(scene.spec.path))
     for warning in scene.warnings[known:]:  # textures that exist but cannot be read: say so, on stderr and HUD
         app.report(f"warning: {warning}")
     app.add_system(DeformationSystem(renderer))

@@ -7,9 +7,11 @@ from pathlib import Path
 
 import numpy as np
 
-from engine.core.errors import SceneError, did_you_mean
+from engine.core.cache import cache_beside
+from engine.core.errors import SceneError, SceneErrors, did_you_mean
 from engine.deform.basis import Basis
 from engine.deform.registry import ZONES, BuildContext
+from engine.deform.spread import spread_cached
 from engine.geometry.mesh import MeshData, build_mesh
 from engine.geometry.objfile import ObjData, read_obj
 from engine.scene.spec import DeformerSpec, SceneSpec, is_file, load_scene_spec
@@ -62,7 +64,14 @@ def build_scene(spec: SceneSpec, obj: ObjData | None = None) -> Scene:
     zone_objects = {name: obj.positions[list(dict.fromkeys(part.corners_v))]
                     for name, part in obj.parts.items() if name in zone_parts}
     ctx = BuildContext(mesh, spec.landmarks, str(spec.path), select, zone_objects)
-    bases = [build_deformer(d, ctx) for d in spec.deformers]
+    bases, errors = [], []
+    for d in spec.deformers:  # every deformer is tried, so all that fail are reported at once, in file order
+        try:
+            bases.append(build_deformer(d, ctx))
+        except SceneError as exc:
+            errors.append(exc)
+    if errors:
+        raise SceneErrors.of(errors, str(spec.path))
     return Scene(spec, obj, mesh, bases, list(obj.warnings), ctx)
 
 
@@ -73,6 +82,9 @@ def build_deformer(spec: DeformerSpec, ctx: BuildContext) -> Basis:
             raise ctx.fail(f"'objects' names '{name}', but the OBJ has: {', '.join(parts)}{did_you_mean(name, parts)}",
                            spec.params.get("__lines__", {}).get("objects", spec.line))
     basis = spec.kind.build(spec.params, ctx)
+    if spec.spread > 0.0:
+        graph = ctx.surface(spec.params.get("objects"))
+        basis = spread_cached(basis, graph, spec.spread, cache_beside(ctx.file))
     if basis.delta is not None and not np.all(np.isfinite(basis.delta)):
         raise ctx.fail(f"'{spec.name}' produced non-finite displacements; check its geometry", spec.line)
     return basis

@@ -11,7 +11,7 @@ from typing import Any
 
 from engine.core import keys as keynames
 from engine.core.errors import SceneError, did_you_mean
-from engine.core.schema import Ctx, Field, check_mapping
+from engine.core.schema import Ctx, Field, FileRef, check_mapping
 from engine.core.yamlio import LineDict, LineList, load_yaml
 from engine.deform.registry import LOAD_ERRORS, SECTIONS, DeformerType, Section, load_kinds, types_of
 from engine.face.facs import Facs
@@ -46,6 +46,8 @@ MESH_FIELDS = {
                           "them, which halves the shading work", default=False),
 }
 
+MESH_DEFAULTS = {key: f.default for key, f in MESH_FIELDS.items()}
+
 CAMERA_FIELDS = {
     "yaw": Field("float", "degrees, turns the head to its left when positive", default=0.0),
     "pitch": Field("float", "degrees, looks from above when positive", default=0.0, extra={"min": -89, "max": 89}),
@@ -61,6 +63,8 @@ COMMON_FIELDS = {
     "rate": Field("float", "contraction change per second while a key is held", default=1.0,
                   extra={"positive": True}),
     "value": Field("float", "initial contraction", default=0.0),
+    "spread": Field("float", "how far the skin carries the pull beyond the deformer's own edge, in scene units "
+                    "(a blur along the surface; 0: none)", default=0.0, extra={"min": 0.0}),
 }
 
 KEY_FIELDS = {
@@ -80,6 +84,7 @@ class DeformerSpec:
     rate: float
     value: float
     line: int
+    spread: float = 0.0
 
     @property
     def type(self) -> str:
@@ -113,6 +118,7 @@ class SceneSpec:
     systems: list[str]
     raw: LineDict = field(repr=False, default_factory=LineDict)
     facs: Facs = field(default_factory=Facs)  # action units and expressions, checked against the deformers
+    files: list[Path] = field(default_factory=list)  # files the deformers read (hot reload watches them)
 
     def deformer(self, name: str) -> DeformerSpec | None:
         return next((d for d in self.deformers if d.name == name), None)
@@ -152,7 +158,7 @@ def load_landmarks(path: Path, scene_file: str, line: int) -> dict[str, Any]:
     return out
 
 
-def _deformer(ctx: Ctx, node: Any, section: Section, line: int, reserved: dict[str, str]) -> DeformerSpec:
+def deformer_spec(ctx: Ctx, node: Any, section: Section, line: int, reserved: dict[str, str]) -> DeformerSpec:
     type_key = section.key
     kinds = types_of(section)
     if not isinstance(node, LineDict):
@@ -193,12 +199,18 @@ def _deformer(ctx: Ctx, node: Any, section: Section, line: int, reserved: dict[s
     if not low <= values["value"] <= high:
         raise ctx.fail(f"'value' {values['value']} is outside the range [{low}, {high}]", node.line_of("value"))
     params = {k: v for k, v in values.items() if k in kind.fields or k.startswith("__")}
+    params["range"] = (low, high)  # kernels that fit their falloff to the full range read it (feather: auto)
     return DeformerSpec(values["name"], kind, params, (low, high), increase, decrease,
-                        values["rate"], values["value"], node.line)
+                        values["rate"], values["value"], node.line, values["spread"])
 
 
 def load_scene_spec(path: Path | str, reserved_keys: dict[str, str] | None = None) -> SceneSpec:
-    """Parse and validate a scene file (no mesh loading yet). ``reserved_keys``: key -> what uses it."""
+    """Parse and validate a scene file (no mesh loading yet). ``reserved_keys``: key -> what uses it.
+
+    Every part is checked even after one fails, and all errors are raised at once in file order
+    (``SceneErrors``, at most its LIMIT shown): a copied scene with several broken paths is fixed in one pass.
+    Paths are relative to the scene file's folder.
+    """
     load_kinds(KIND_PACKAGES)
     path = Path(path)
     file = str(path)
@@ -206,49 +218,82 @@ def load_scene_spec(path: Path | str, reserved_keys: dict[str, str] | None = Non
     ctx = Ctx(file)
     if doc is None:
         raise SceneError("the scene file is empty; it needs at least a 'mesh' section", file, 1)
-    top = check_mapping(ctx, doc, TOP_FIELDS, "the scene")
-    mesh = check_mapping(ctx, top["mesh"], MESH_FIELDS, "'mesh'")
-    up, front = mesh["up"], mesh["front"]
-    if AXES[up][0] * AXES[front][0] + AXES[up][1] * AXES[front][1] + AXES[up][2] * AXES[front][2] != 0:
-        raise ctx.fail(f"'up' ({up}) and 'front' ({front}) must be different, perpendicular axes",
-                       doc["mesh"].line_of("front"))
-    obj_path = resolve_path(path.parent, mesh["obj"], file, doc["mesh"].line_of("obj"), "'obj'")
+    top: dict[str, Any] = {}
+    with ctx.attempt():  # unknown or bad top-level keys do not stop the rest; a bad value is left out of it
+        check_mapping(ctx, doc, TOP_FIELDS, "the scene", partial=top)
+    if not isinstance(doc, LineDict):
+        ctx.raise_gathered()  # the scene must be a mapping
+
+    up, front, units, draw, select, double_sided = "+y", "+z", None, None, None, False
+    obj_path = path.parent
+    mesh_node = doc.get("mesh")
+    with ctx.attempt():
+        # (a missing or bad 'mesh' was reported by the scene's check)
+        mesh = check_mapping(ctx, top["mesh"], MESH_FIELDS, "'mesh'") if top["mesh"] is not None else MESH_DEFAULTS
+        up, front, units, draw, select = mesh["up"], mesh["front"], mesh["units"], mesh["draw"], mesh["select"]
+        double_sided = mesh["double_sided"]
+        if AXES[up][0] * AXES[front][0] + AXES[up][1] * AXES[front][1] + AXES[up][2] * AXES[front][2] != 0:
+            raise ctx.fail(f"'up' ({up}) and 'front' ({front}) must be different, perpendicular axes",
+                           mesh_node.line_of("front"))
+    with ctx.attempt():
+        if isinstance(mesh_node, LineDict) and isinstance(mesh_node.get("obj"), str) and mesh_node["obj"].strip():
+            line = mesh_node.line_of("obj")
+            obj_path = resolve_path(path.parent, mesh_node["obj"], file, line, "'obj'")
+            if not is_file(obj_path):  # here, not only when the mesh is loaded, so it is reported in file order
+                problem = "is a folder, not a file" if is_file(obj_path, folder=True) else "not found"
+                raise SceneError(f"OBJ file '{obj_path}' {problem}", file, line)
     landmarks: dict[str, Any] = {}
     if top["landmarks"] is not None:
         line = doc.line_of("landmarks")
-        landmarks = load_landmarks(resolve_path(path.parent, top["landmarks"], file, line, "'landmarks'"), file,
-                                    line)
+        with ctx.attempt(line):
+            landmarks = load_landmarks(resolve_path(path.parent, top["landmarks"], file, line, "'landmarks'"),
+                                       file, line)
     cam = CameraSpec()
     if top["camera"] is not None:
-        cv = check_mapping(ctx, top["camera"], CAMERA_FIELDS, "'camera'")
-        cam = CameraSpec(cv["yaw"], cv["pitch"], cv["distance"], cv["fov"], cv["target"])
+        with ctx.attempt():
+            cv = check_mapping(ctx, top["camera"], CAMERA_FIELDS, "'camera'")
+            cam = CameraSpec(cv["yaw"], cv["pitch"], cv["distance"], cv["fov"], cv["target"])
 
     reserved = dict(reserved_keys or {})
     deformers: list[DeformerSpec] = []
     names: dict[str, int] = {}
+    written: list[str] = []  # every entry's name, valid or not: FACS terms naming a broken entry are no error
     for section in SECTIONS:
         items = top[section.name]
         if items is None:
             continue
         assert isinstance(items, LineList)
         for i, item in enumerate(items):
-            spec = _deformer(ctx, item, section, items.line_of(i), reserved)
-            if spec.name in names:
-                raise ctx.fail(f"duplicate name '{spec.name}' (first used on line {names[spec.name]})", spec.line)
-            names[spec.name] = spec.line
-            deformers.append(spec)
+            if isinstance(item, LineDict) and isinstance(item.get("name"), str):
+                written.append(item["name"])
+            with ctx.attempt():
+                spec = deformer_spec(ctx, item, section, items.line_of(i), reserved)
+                if spec.name in names:
+                    raise ctx.fail(f"duplicate name '{spec.name}' (first used on line {names[spec.name]})",
+                                   spec.line)
+                names[spec.name] = spec.line
+                deformers.append(spec)
     systems = top["systems"] or []
     for i, entry in enumerate(systems):
         if ":" not in entry:
-            line = doc["systems"].line_of(i)
-            raise ctx.fail(f"system '{entry}' must be written as 'module:Class'", line)
-    facs = load_facs(top["action_units"], top["expressions"], path.parent, file, doc.key_lines, list(names))
+            with ctx.attempt():
+                raise ctx.fail(f"system '{entry}' must be written as 'module:Class'", doc["systems"].line_of(i))
+    facs = Facs()
+    line = min((doc.line_of(k) for k in ("action_units", "expressions") if k in doc), default=None)
+    with ctx.attempt(line):
+        facs = load_facs(top["action_units"], top["expressions"], path.parent, file, doc.key_lines,
+                         list(dict.fromkeys([*names, *written])))
+    ctx.raise_gathered()
+    assert isinstance(mesh_node, LineDict)  # else its check failed above
     return SceneSpec(
-        path=path, obj_path=obj_path, up=up, front=front, units=mesh["units"], draw=mesh["draw"],
-        select=mesh["select"], double_sided=mesh["double_sided"],
-        lines={"mesh": doc.line_of("mesh"), **{f"mesh.{k}": v for k, v in doc["mesh"].key_lines.items()}},
+        path=path, obj_path=obj_path, up=up, front=front, units=units, draw=draw,
+        select=select, double_sided=double_sided,
+        lines={"mesh": doc.line_of("mesh"), **{f"mesh.{k}": v for k, v in mesh_node.key_lines.items()}},
         landmarks=landmarks, camera=cam, deformers=deformers, systems=list(systems), raw=doc,
-        facs=facs,
+        facs=facs, files=_named_files(deformers),
     )
 
 
+def _named_files(deformers: list[DeformerSpec]) -> list[Path]:
+    """The files deformers read (``path`` fields such as a painted zone's weights): hot reload watches them."""
+    return [value.path for d in deformers for value in d.params.values() if isinstance(value, FileRef)]

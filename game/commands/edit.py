@@ -19,7 +19,11 @@ def add_parser(sub: argparse._SubParsersAction, common: argparse.ArgumentParser,
     edit.add_argument("--faces", default="expressions.yaml", help="YAML file F5 saves faces into")
     add_view_options(edit)
     edit.add_argument("--animate", metavar="TIMELINE.yaml", help="play a key-frame timeline in the window, looping")
-    edit.add_argument("--frames", type=int, default=0, help=argparse.SUPPRESS)  # tests: quit after N frames
+    edit.add_argument("--antialias", choices=("auto", "msaa", "fxaa", "none"), default="auto",
+                      help="edge smoothing: auto = 4x MSAA on a GPU, FXAA on a software renderer (default auto)")
+    edit.add_argument("--say", metavar="TEXT", help="a line the face speaks, with sound, on F12 (docs/speech.md)")
+    edit.add_argument("--frames", type=int, default=0, metavar="N",
+                      help="draw exactly N frames, then quit and print 'N frames, S s, F fps' (measuring)")
     edit.set_defaults(func=run)
 
 
@@ -40,4 +44,4 @@ def run(args: argparse.Namespace) -> int:
 
     return run_editor(scene, width, height, Path(args.screenshots), frames=args.frames, trust=args.trust,
                       plugins=not args.no_plugins, faces_file=Path(args.faces), view=view,
-                      timeline=timeline)
+                      timeline=timeline, antialias=args.antialias, say=args.say)

@@ -17,6 +17,10 @@ from engine.core.schema import Ctx, Field, check_mapping
 from engine.core.yamlio import LineDict, LineList, load_yaml
 from engine.face.facs import SIDES, Facs
 from engine.scene.spec import SceneSpec
+from game.dataset.classes import Rule, class_names, parse_rules
+from game.dataset.identity import IdentityConfig
+
+MAX_CLASSES = 255
 
 DEFAULT_CONFIG = Path(__file__).resolve().parents[2] / "data" / "dataset.yaml"
 
@@ -28,7 +32,11 @@ TOP = {
     "exclusions": Field("list", "groups of units that never fire together", default=None),
     "expressions": Field("mapping", "{probability, intensity}: start some images from a named expression"),
     "view": Field("mapping", "{yaw, pitch, distance} ranges"),
-    "lighting": Field("mapping", "{exposure, white_balance, background}"),
+    "lighting": Field("mapping", "{exposure, white_balance, colour_temperature, background}"),
+    "backdrop": Field("mapping", "{gradient, images}: chances of a gradient or a photo behind the head"),
+    "identities": Field("mapping", "how --identities draws heads: {spread, texture_size, skin_tones, "
+                        "eye_colours, mottling}"),
+    "classes": Field("list", "segmentation classes: rules in order, later ones override (docs/datasets.md)"),
 }
 EXPRESSIONS = {
     "probability": Field("float", "chance an image starts from an expression", default=0.0,
@@ -39,13 +47,33 @@ VIEW = {
     "yaw": Field("range", "degrees added to the scene camera's yaw (default: none)"),
     "pitch": Field("range", "degrees added to its pitch (default: none)"),
     "distance": Field("range", "factor on its distance (default: 1)"),
+    "roll": Field("range", "degrees the camera turns about its viewing axis (default: none)"),
 }
 LIGHTING = {
     "exposure": Field("range", "gain on the rendered colours (default: 1)"),
     "white_balance": Field("float", "± per-channel gain", default=0.0, extra={"min": 0.0, "max": 0.5}),
+    "colour_temperature": Field("range", "kelvin of the light, as a camera balanced for 6500 K sees it "
+                                "(default: 6500)"),
     "background": Field("range", "grey level of the backdrop (default: the editor's)"),
 }
-FIXED = {"yaw": 0.0, "pitch": 0.0, "distance": 1.0, "exposure": 1.0, "background": 0.16}  # when a range is absent
+BACKDROP = {
+    "gradient": Field("float", "chance of a vertical gradient between two backdrop colours", default=0.0,
+                      extra={"min": 0.0, "max": 1.0}),
+    "images": Field("float", "chance of a crop of a photo from --backgrounds (when given)", default=0.0,
+                    extra={"min": 0.0, "max": 1.0}),
+    "tint": Field("float", "± per-channel colour of a flat or gradient backdrop", default=0.0,
+                  extra={"min": 0.0, "max": 0.5}),
+}
+IDENTITIES = {
+    "spread": Field("float", "share of each head parameter's range around its default", default=0.8,
+                    extra={"min": 0.0, "max": 1.0}),
+    "texture_size": Field("int", "skin texture side in texels", default=512, extra={"min": 64, "max": 4096}),
+    "skin_tones": Field("list", "RGB base skin tones in order; an identity mixes two neighbours", required=True),
+    "eye_colours": Field("list", "RGB iris colours; an identity picks one", required=True),
+    "mottling": Field("range", "strength of the identity's blotchy skin-tone variation", default=(0.0, 0.0)),
+}
+FIXED = {"yaw": 0.0, "pitch": 0.0, "distance": 1.0, "roll": 0.0, "exposure": 1.0, "background": 0.16,
+         "colour_temperature": 6500.0}  # when a range is absent
 
 
 @dataclass
@@ -58,6 +86,9 @@ class DatasetConfig:
     expression_intensity: tuple[float, float]
     view: dict[str, tuple[float, float]]
     lighting: dict[str, Any]
+    backdrop: dict[str, float]
+    identities: IdentityConfig
+    classes: list[Rule]
     source: str  # the config file, or a note on how it was derived
     text: str = field(default="", repr=False)  # the file's text: part of the dataset's identity on resume
 
@@ -70,6 +101,7 @@ class Sample:
     contractions: dict[str, float]  # deformer -> contraction (resolved, clamped by the renderer)
     view: dict[str, float]
     light: dict[str, Any]
+    backdrop: dict[str, Any]
 
     def label(self, image: str) -> dict[str, Any]:
         return {"image": image, "index": self.index, "expression": self.expression,
@@ -77,7 +109,9 @@ class Sample:
                 "contractions": {k: round(v, 4) for k, v in self.contractions.items()},
                 "view": {k: round(v, 3) for k, v in self.view.items()},
                 "light": {k: (round(v, 4) if isinstance(v, float) else [round(x, 4) for x in v])
-                          for k, v in self.light.items()}}
+                          for k, v in self.light.items()},
+                "backdrop": {k: (v if isinstance(v, str | int) else [round(x, 4) for x in v])
+                             for k, v in self.backdrop.items()}}
 
 
 def load_config(path: Path | None, spec: SceneSpec) -> DatasetConfig:
@@ -122,12 +156,40 @@ def load_config(path: Path | None, spec: SceneSpec) -> DatasetConfig:
     ex = check_mapping(ctx, top["expressions"] or _empty(doc), EXPRESSIONS, "'expressions'")
     view = check_mapping(ctx, top["view"] or _empty(doc), VIEW, "'view'")
     light = check_mapping(ctx, top["lighting"] or _empty(doc), LIGHTING, "'lighting'")
+    backdrop = check_mapping(ctx, top["backdrop"] or _empty(doc), BACKDROP, "'backdrop'")
+    # a config without these sections takes the bundled ones: most configs only change what is sampled
+    ident_node, ident_ctx = _section(top, "identities", ctx)
+    ident = check_mapping(ident_ctx, ident_node, IDENTITIES, "'identities'")
+    colours = {k: _colours(ident_ctx, ident[k], k, ident["__lines__"][k]) for k in ("skin_tones", "eye_colours")}
+    classes_node, classes_ctx = _section(top, "classes", ctx)
+    classes = parse_rules(classes_ctx, classes_node, getattr(classes_node, "line", 1))
+    if len(class_names(classes)) > MAX_CLASSES + 1:
+        raise ctx.fail(f"at most {MAX_CLASSES} classes", doc.line_of("classes"))
     return DatasetConfig(
         units=units, active=(int(low), int(high)), one_sided=top["one_sided"], exclusions=exclusions,
         expression_probability=ex["probability"] if facs.expressions else 0.0,
         expression_intensity=ex["intensity"], view={k: view[k] for k in VIEW},
-        lighting={k: light[k] for k in LIGHTING}, source=source, text=text,
+        lighting={k: light[k] for k in LIGHTING}, backdrop={k: backdrop[k] for k in BACKDROP},
+        identities=IdentityConfig(float(ident["spread"]), int(ident["texture_size"]), colours["skin_tones"],
+                                  colours["eye_colours"], ident["mottling"]),
+        classes=classes, source=source, text=text,
     )
+
+
+def _section(top: dict[str, Any], key: str, ctx: Ctx) -> tuple[Any, Ctx]:
+    if top[key] is not None:
+        return top[key], ctx
+    default = load_yaml(DEFAULT_CONFIG)
+    return default[key], Ctx(str(DEFAULT_CONFIG))
+
+
+def _colours(ctx: Ctx, node: LineList, key: str, line: int) -> tuple[tuple[float, float, float], ...]:
+    ok = isinstance(node, list) and len(node) > 0 and all(
+        isinstance(c, list) and len(c) == 3
+        and all(isinstance(x, int | float) and not isinstance(x, bool) and 0 <= x <= 1 for x in c) for c in node)
+    if not ok:
+        raise ctx.fail(f"'{key}' must be a list of [r, g, b] colours with values in 0..1", line)
+    return tuple((float(c[0]), float(c[1]), float(c[2])) for c in node)
 
 
 def _wrap(node: LineDict, key: str) -> LineDict:
@@ -148,8 +210,9 @@ def _uniform(rng: np.random.Generator, bounds: tuple[float, float] | None, key: 
     return value if bounds is not None else FIXED[key]
 
 
-def sample(config: DatasetConfig, facs: Facs, seed: int, index: int) -> Sample:
-    """Face, view and light of image ``index``: a pure function of (config, seed, index)."""
+def sample(config: DatasetConfig, facs: Facs, seed: int, index: int, images: int = 0) -> Sample:
+    """Face, view, light and backdrop of image ``index``: a pure function of (config, seed, index, and the
+    number of background photos)."""
     rng = np.random.default_rng([seed, index])
     terms: dict[str, float] = {}
     expression = None
@@ -179,4 +242,26 @@ def sample(config: DatasetConfig, facs: Facs, seed: int, index: int) -> Sample:
     light = {"exposure": _uniform(rng, lighting["exposure"], "exposure"),
              "white_balance": [float(g) for g in 1.0 + wb * rng.uniform(-1.0, 1.0, 3)],
              "background": _uniform(rng, lighting["background"], "background")}
-    return Sample(index, terms, expression, contractions, view, light)
+    # Draws added later come after the earlier ones, so the faces, views and lights above stay as they were.
+    view["roll"] = _uniform(rng, config.view["roll"], "roll")
+    light["colour_temperature"] = _uniform(rng, lighting["colour_temperature"], "colour_temperature")
+    return Sample(index, terms, expression, contractions, view, light, _backdrop(config, rng, light, images))
+
+
+def _backdrop(config: DatasetConfig, rng: np.random.Generator, light: dict[str, Any],
+              images: int) -> dict[str, Any]:
+    """What is behind the head: flat (the grey level, tinted), a gradient of two such colours, or a photo
+    (its index in the sorted --backgrounds folder and a crop: x, y, size as shares of the photo)."""
+    bd = config.backdrop
+    kind_draw, tint = float(rng.random()), rng.uniform(-1.0, 1.0, 6)
+    second = _uniform(rng, config.lighting["background"], "background")
+    crop = rng.random(4)
+    grey = light["background"]
+    top = [float(np.clip(grey * (1.0 + bd["tint"] * t), 0.0, 1.0)) for t in tint[:3]]
+    if images and kind_draw < bd["images"]:
+        return {"kind": "image", "image": int(crop[0] * images) % images,
+                "crop": [float(crop[1]), float(crop[2]), 0.5 + 0.5 * float(crop[3])]}
+    if kind_draw < bd["images"] * (images > 0) + bd["gradient"]:
+        bottom = [float(np.clip(second * (1.0 + bd["tint"] * t), 0.0, 1.0)) for t in tint[3:]]
+        return {"kind": "gradient", "top": top, "bottom": bottom}
+    return {"kind": "flat", "colour": top}

@@ -23,7 +23,7 @@ from game.head.params import SPECS, HeadParams, load_params, params_yaml
 from game.head.parts import Part, ear, eyeball, mouth_interior
 from game.head.shape import HeadField
 from game.head.skin import Detail, Skin, build_skin, vertex_normals
-from game.head.texture import ear_textures, eye_texture, mouth_texture, skin_textures
+from game.head.texture import SKIN_SIZE, ear_textures, eye_texture, mouth_texture, skin_textures
 from game.head.uv import dir_to_uv, seam_corners
 
 __all__ = [
@@ -92,11 +92,13 @@ def generate_geometry(
     return skin, fld, objects
 
 
-def generate(params: HeadParams | None = None) -> HeadAsset:
+def generate(params: HeadParams | None = None, skin_size: int = SKIN_SIZE) -> HeadAsset:
+    """``skin_size``: the skin textures' side in texels (datasets use 512: about a quarter of the 1024² cost)."""
     params = params or HeadParams()
     skin, fld, objects = generate_geometry(params)
     skin_obj = objects[0]
-    diffuse, normal = skin_textures(fld, skin_obj.uvs[skin_obj.face_uvs], skin_obj.positions[skin_obj.faces])
+    diffuse, normal = skin_textures(fld, skin_obj.uvs[skin_obj.face_uvs], skin_obj.positions[skin_obj.faces],
+                                    skin_size)
     ear_diffuse, ear_normal = ear_textures()
     textures = {
         "skin_diffuse.png": diffuse,

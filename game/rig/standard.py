@@ -24,46 +24,47 @@ def at(name: str, dx: float = 0.0, dy: float = 0.0, dz: float = 0.0) -> Spec:
 
 # Right side only; lengths in cm (scaled). "width"/"height"/"depth"/"protrude" are lengths too.
 SIDED: list[Spec] = [
-    {"name": "frontalis_inner_R", "type": "sheet", "fibres": 4,
-     "attachments": [at("forehead_center", -0.79, 2.73, 0.84), at("forehead_center", -7.01, 3.85, 0.52)],
-     "insertions": [at("brow_R_inner", -0.4, 0.15, 2.16), at("brow_R_inner", -3.88, 1.88, 0.81)], "angle": 31.13,
-     "falloff_start": 1.0, "falloff_end": 1.4, "strength": 0.175, "slide": True},
-    {"name": "frontalis_outer_R", "type": "sheet", "fibres": 4,
+    {"name": "frontalis_inner_R", "type": "sheet", "spread": 1.5, "fibres": 4,
+     "attachments": [at("forehead_center", -0.62, 4.23, 0.95), at("forehead_center", -6.51, 3.3, 0.47)],
+     "insertions": [at("brow_R_inner", -0.38, 0.11, 3.26), at("brow_R_inner", -3.84, 1.82, 0.85)], "angle": 27.79,
+     "falloff_start": 1.0, "falloff_end": 1.4, "strength": 0.4556, "slide": True},
+    {"name": "frontalis_outer_R", "type": "sheet", "spread": 0.5, "fibres": 4,
      "attachments": [at("forehead_center", -3.04, 2.98, -1.61), at("forehead_center", -7.92, 1.65, -3.6)],
      "insertions": [at("brow_R_mid", -0.64, 0.19, 1.32), at("brow_R_outer", 0.77, 0.33, 1.12)],
-     "angle": 34.01, "falloff_start": 1.0, "falloff_end": 1.25, "strength": 0.154, "slide": True},
-    {"name": "corrugator_R", "type": "linear", "attachment": at("glabella", 4.32, -6.8, 7.24),
-     "insertion": at("brow_R_mid", -3.07, 0.51, 7.73), "angle": 43.35, "strength": 0.13,
+     "angle": 34.01, "falloff_start": 1.0, "falloff_end": 1.25, "strength": 0.1657, "slide": True},
+    {"name": "corrugator_R", "type": "linear", "spread": 1.5, "attachment": at("glabella", 4.32, -6.8, 7.24),
+     "insertion": at("brow_R_mid", -3.07, 0.51, 7.73), "angle": 43.35, "strength": 0.1617,
      "slide": True},
     # orbital part: the arc below the eye mostly rises as it shortens (sideways 0.05), pushing the cheek up and
     # a little forward; 'smooth' so its rim leaves no crease on the cheek
-    {"name": "orbicularis_oculi_R", "type": "sphincter", "center": at("eye_R_center", -2.06, -0.02, -0.05),
-     "width": 6.8, "height": 21.25, "depth": 5.05, "inner": 0.0, "strength": 0.374, "protrude": 0.34,
-     "sector": [149.15, 342.73], "sideways": 0.02, "profile": "smooth"},
-    {"name": "levator_nasi_R", "type": "linear", "attachment": at("eye_R_inner", -0.03, 5.77, 3.26),
-     "insertion": at("nostril_R", -3.01, 0.65, 1.07), "angle": 29.29, "strength": 0.12, "slide": True},
+    {"name": "orbicularis_oculi_R", "type": "sphincter", "spread": 0.5,
+     "center": at("eye_R_center", -2.06, -0.02, -0.05), "width": 6.8, "height": 21.25, "depth": 5.05,
+     "inner": 0.0, "strength": 0.3761, "protrude": 0.3419, "sector": [149.15, 342.73], "sideways": 0.02,
+     "profile": "smooth"},
+    {"name": "levator_nasi_R", "type": "linear", "spread": 1.5, "attachment": at("eye_R_inner", -0.03, 5.77, 3.26),
+     "insertion": at("nostril_R", -3.01, 0.65, 1.07), "angle": 29.29, "strength": 0.1572, "slide": True},
     # origin on the infraorbital margin below the eye, insertion in the upper lip lateral to the philtrum
-    {"name": "levator_labii_R", "type": "linear", "attachment": at("eye_R_center", 0.0, -1.1, 1.3),
+    {"name": "levator_labii_R", "type": "linear", "spread": 1.0, "attachment": at("eye_R_center", 0.0, -1.1, 1.3),
      "insertion": at("upper_lip_center", -2.01, 0.37, -0.77), "angle": 24.5, "falloff_start": 4.87,
-     "falloff_end": 6.76, "strength": 0.132, "slide": True},
-    {"name": "zygomatic_minor_R", "type": "linear",
+     "falloff_end": 6.76, "strength": 0.2093, "slide": True},
+    {"name": "zygomatic_minor_R", "type": "linear", "spread": 1.0,
      "attachment": at("cheekbone_R", 0.0, 0.0, -0.5), "insertion": at("upper_lip_center", -1.7, -0.3, -0.5),
-     "angle": 25, "strength": 0.12, "slide": True},
+     "angle": 25, "strength": 0.123, "slide": True},
     {"name": "zygomatic_major_R", "type": "linear",
      "attachment": at("zygomatic_origin_R", -1.86, 2.19, -3.25),
-     "insertion": at("lip_corner_R", -0.71, 0.49, -1.39), "angle": 26.1, "strength": 0.181},
-    {"name": "buccinator_R", "type": "linear",
+     "insertion": at("lip_corner_R", -0.71, 0.49, -1.39), "angle": 26.1, "strength": 0.1807},
+    {"name": "buccinator_R", "type": "linear", "spread": 0.5,
      "attachment": at("lip_corner_R", -0.81, 2.04, -3.48),
-     "insertion": at("lip_corner_R", -0.04, -0.62, -0.18), "angle": 24.97, "strength": 0.217},
+     "insertion": at("lip_corner_R", -0.04, -0.62, -0.18), "angle": 24.97, "strength": 0.233},
     {"name": "risorius_R", "type": "linear",
      "attachment": at("lip_corner_R", -5.2, -1.39, -4.49),
-     "insertion": at("lip_corner_R", -0.3, -0.17, -0.86), "angle": 19.9, "strength": 0.148},
-    {"name": "depressor_anguli_R", "type": "linear", "attachment": at("chin", -5.14, -2.7, -3.23),
-     "insertion": at("lip_corner_R", -0.6, -0.38, -0.61), "angle": 16.45, "strength": 0.08, "slide": True},
+     "insertion": at("lip_corner_R", -0.3, -0.17, -0.86), "angle": 19.9, "strength": 0.1475},
+    {"name": "depressor_anguli_R", "type": "linear", "spread": 1.5, "attachment": at("chin", -5.14, -2.7, -3.23),
+     "insertion": at("lip_corner_R", -0.6, -0.38, -0.61), "angle": 16.45, "strength": 0.1131, "slide": True},
     # origin on the mandible's lower border lateral to the symphysis, insertion in the lower lip
-    {"name": "depressor_labii_R", "type": "linear", "attachment": at("chin", -1.79, -1.78, -2.47),
+    {"name": "depressor_labii_R", "type": "linear", "spread": 1.0, "attachment": at("chin", -1.79, -1.78, -2.47),
      "insertion": at("lower_lip_center", -0.86, 0.07, -0.34), "angle": 23.85, "falloff_start": 3.64,
-     "falloff_end": 7.32, "strength": 0.138, "slide": True},
+     "falloff_end": 7.32, "strength": 0.1765, "slide": True},
     {"name": "lid_upper_R", "type": "eyelid", "center": "eye_R_center", "lid": "lid_R_upper",
      "closed_at": at("lid_R_lower", 0.0, 0.1, 0.0), "radius": "eye_radius",
      "range": [-0.6, 1.0], "overshoot": 1.14, "margin": 45.45, "hold": 0.06, "reach": 24.52, "shell": 2.1,
@@ -77,18 +78,18 @@ SIDED: list[Spec] = [
 ]
 
 MIDLINE: list[Spec] = [
-    {"name": "procerus", "type": "linear",
+    {"name": "procerus", "type": "linear", "spread": 1.5,
      "attachment": at("nose_bridge", 0.0, -1.2, 0.2), "insertion": at("glabella", 0.0, 0.8, 0.0),
-     "angle": 35, "strength": 0.12, "slide": True},
+     "angle": 35, "strength": 0.1499, "slide": True},
     # mentalis raises the chin boss and pushes the lower lip up and out; modelled as the lower half of an
     # ellipse around the mouth squeezed upward (no sideways squeeze), not as a Waters cone (see docs/fidelity.md)
-    {"name": "mentalis", "type": "sphincter", "center": "mouth_center", "width": 12.72, "height": 12.86,
-     "depth": 3.44, "inner": 0.0, "strength": 0.72, "protrude": 0.67, "sector": [179.04, 360.99], "sideways": 0.0,
+    {"name": "mentalis", "type": "sphincter", "spread": 1.0, "center": "mouth_center", "width": 12.72, "height": 12.86,
+     "depth": 3.44, "inner": 0.0, "strength": 0.7377, "protrude": 0.6865, "sector": [179.04, 360.99], "sideways": 0.0,
      "profile": "smooth"},
-    {"name": "orbicularis_oris", "type": "sphincter", "center": "mouth_center", "width": 8.31, "height": 2.3,
-     "depth": 2.29, "inner": 0.44, "strength": 0.23, "protrude": 0.33},
-    {"name": "lips_pucker", "type": "sphincter", "center": "mouth_center", "width": 18.31, "height": 5.49,
-     "depth": 4.73, "inner": 0.0, "strength": 0.15, "protrude": 0.83},
+    {"name": "orbicularis_oris", "type": "sphincter", "spread": 0.5, "center": "mouth_center", "width": 8.31,
+     "height": 2.3, "depth": 2.29, "inner": 0.44, "strength": 0.2878, "protrude": 0.4128},
+    {"name": "lips_pucker", "type": "sphincter", "spread": 0.5, "center": "mouth_center", "width": 18.31,
+     "height": 5.49, "depth": 4.73, "inner": 0.0, "strength": 0.1527, "protrude": 0.8451},
     {"name": "jaw", "type": "jaw", "pivot": "jaw_hinge", "mouth": "mouth_center", "angle": 36,
      "blend": [-1.0, 12.0], "fade": [30.0, 70.0]},
     # the lower lip's share of the jaw turn that the jaw's plane weight leaves out where the lips touch, and the
@@ -106,7 +107,28 @@ GAZE: list[Spec] = [
      "axis": [-1.0, 0.0, 0.0], "range": [-1.0, 1.0]},
 ]
 
-LENGTHS = {"width", "height", "depth", "protrude", "falloff_start", "falloff_end"}
+# Each displacement muscle's reach at contraction 1 on ICT-FaceKit (cm), where the tables above are tuned: the
+# rig scales every head's muscles to it (game/rig/calibrate.py, which also prints this table).
+REACH_CM = {
+    "frontalis_inner_R": 0.5889,
+    "frontalis_outer_R": 0.8570,
+    "corrugator_R": 0.5438,
+    "orbicularis_oculi_R": 0.9231,
+    "levator_nasi_R": 0.8368,
+    "levator_labii_R": 0.5339,
+    "zygomatic_minor_R": 0.4215,
+    "zygomatic_major_R": 1.3987,
+    "buccinator_R": 0.8621,
+    "risorius_R": 0.9529,
+    "depressor_anguli_R": 0.4896,
+    "depressor_labii_R": 0.4213,
+    "procerus": 0.3133,
+    "mentalis": 1.0458,
+    "orbicularis_oris": 0.6663,
+    "lips_pucker": 0.8360,
+}
+
+LENGTHS = {"width", "height", "depth", "protrude", "falloff_start", "falloff_end", "spread"}
 
 
 def mirror(value: Any) -> Any:
@@ -171,7 +193,14 @@ def scaled(spec: Spec, scale: float, groups: dict[str, list[str]], frame: np.nda
     return out
 
 
-def rig(scale: float, groups: dict[str, list[str]], gaze: bool, frame: np.ndarray | None = None) -> list[Spec]:
+def right_name(name: str) -> str:
+    """The right-side (table) name of a muscle: the inverse of ``mirror`` on names."""
+    return name[:-2] + "_R" if name.endswith("_L") else name
+
+
+def rig(scale: float, groups: dict[str, list[str]], gaze: bool, frame: np.ndarray | None = None,
+        gains: dict[str, float] | None = None) -> list[Spec]:
+    """The muscles for a head; ``gains`` (game.rig.calibrate) multiply named muscles' strength and push."""
     out = []
     for spec in SIDED:
         out.append(scaled(spec, scale, groups, frame))
@@ -183,6 +212,12 @@ def rig(scale: float, groups: dict[str, list[str]], gaze: bool, frame: np.ndarra
         for spec in GAZE:
             out.append(scaled(spec, scale, groups, frame))
             out.append(scaled(mirror(spec) | {"objects": "EYE_L"}, scale, groups, frame))
+    for spec in out:
+        gain = (gains or {}).get(spec["name"])
+        if gain is not None:
+            for key in ("strength", "protrude"):
+                if key in spec:
+                    spec[key] = spec[key] * gain
     return out
 
 

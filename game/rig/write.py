@@ -113,13 +113,15 @@ class Rig:
     frame: np.ndarray
     parts: Parts
     camera_distance: float
+    gains: dict[str, float] = field(default_factory=dict)  # muscle strength factors (game.rig.calibrate)
 
 
 def scene_text(rig: Rig, scene_path: Path, landmarks_path: Path, facs_path: Path) -> tuple[str, list[str]]:
     """The scene YAML and the names of its zones and muscles."""
     groups = {"LIDS": rig.parts.lids, "JAW_RIGID": rig.parts.jaw_rigid, "EYE_R": rig.parts.eyes.get("R", []),
               "EYE_L": rig.parts.eyes.get("L", [])}
-    muscles = standard.rig(rig.scale, groups, bool(rig.parts.eyes.get("R") and rig.parts.eyes.get("L")), rig.frame)
+    muscles = standard.rig(rig.scale, groups, bool(rig.parts.eyes.get("R") and rig.parts.eyes.get("L")), rig.frame,
+                           rig.gains)
     base = scene_path.parent
 
     def rel(path: Path) -> str:
@@ -169,4 +171,11 @@ def write_rig(rig: Rig, scene_path: Path, landmarks_path: Path | None = None) ->
               "# head's rig lacks. Edit freely.\n")
     atomic_write_bytes(facs_path, (header + yaml.safe_dump(library, sort_keys=False, width=120)).encode("utf-8"))
     atomic_write_bytes(scene_path, scene.encode("utf-8"))
+    if not rig.gains:  # a second pass, with every muscle's reach matched to the reference rig's
+        from game.rig.calibrate import gains
+
+        rig.gains = gains(scene_path, rig.scale)
+        if rig.gains:
+            scene, _ = scene_text(rig, scene_path, landmarks_path, facs_path)
+            atomic_write_bytes(scene_path, scene.encode("utf-8"))
     return [*written, facs_path, scene_path]

@@ -13,7 +13,7 @@ mesh:
   select: [M_Face, M_BackHead]
 landmarks: ict_landmarks.yaml
 camera:
-  distance: 1.4
+  distance: 1.19  # from the face's front (the default target); the eye where it was at 1.4 from the box's centre
 zones:  # the thesis' five, as in data/default.yaml (both heads are in cm)
   # Thesis rectangles: the top edge stays, the brow below it follows up/down (Q/A, W/S, E/D).
   - name: brow_R
@@ -72,195 +72,215 @@ expressions: ../../data/facs.yaml
 muscles:
   - name: frontalis_inner_R
     type: sheet
+    spread: 1.5
     fibres: 4
-    attachments: [{at: forehead_center, offset: [-0.79, 2.73, 0.84]}, {at: forehead_center, offset: [-7.01, 3.85, 0.52]}]
-    insertions: [{at: brow_R_inner, offset: [-0.4, 0.15, 2.16]}, {at: brow_R_inner, offset: [-3.88, 1.88, 0.81]}]
-    angle: 31.13
+    attachments: [{at: forehead_center, offset: [-0.62, 4.23, 0.95]}, {at: forehead_center, offset: [-6.51, 3.3, 0.47]}]
+    insertions: [{at: brow_R_inner, offset: [-0.38, 0.11, 3.26]}, {at: brow_R_inner, offset: [-3.84, 1.82, 0.85]}]
+    angle: 27.79
     falloff_start: 1
     falloff_end: 1.4
-    strength: 0.175
+    strength: 0.4556
     slide: true
   - name: frontalis_inner_L
     type: sheet
+    spread: 1.5
     fibres: 4
-    attachments: [{at: forehead_center, offset: [0.79, 2.73, 0.84]}, {at: forehead_center, offset: [7.01, 3.85, 0.52]}]
-    insertions: [{at: brow_L_inner, offset: [0.4, 0.15, 2.16]}, {at: brow_L_inner, offset: [3.88, 1.88, 0.81]}]
-    angle: 31.13
+    attachments: [{at: forehead_center, offset: [0.62, 4.23, 0.95]}, {at: forehead_center, offset: [6.51, 3.3, 0.47]}]
+    insertions: [{at: brow_L_inner, offset: [0.38, 0.11, 3.26]}, {at: brow_L_inner, offset: [3.84, 1.82, 0.85]}]
+    angle: 27.79
     falloff_start: 1
     falloff_end: 1.4
-    strength: 0.175
+    strength: 0.4556
     slide: true
   - name: frontalis_outer_R
     type: sheet
+    spread: 0.5
     fibres: 4
     attachments: [{at: forehead_center, offset: [-3.04, 2.98, -1.61]}, {at: forehead_center, offset: [-7.92, 1.65, -3.6]}]
     insertions: [{at: brow_R_mid, offset: [-0.64, 0.19, 1.32]}, {at: brow_R_outer, offset: [0.77, 0.33, 1.12]}]
     angle: 34.01
     falloff_start: 1
     falloff_end: 1.25
-    strength: 0.154
+    strength: 0.1657
     slide: true
   - name: frontalis_outer_L
     type: sheet
+    spread: 0.5
     fibres: 4
     attachments: [{at: forehead_center, offset: [3.04, 2.98, -1.61]}, {at: forehead_center, offset: [7.92, 1.65, -3.6]}]
     insertions: [{at: brow_L_mid, offset: [0.64, 0.19, 1.32]}, {at: brow_L_outer, offset: [-0.77, 0.33, 1.12]}]
     angle: 34.01
     falloff_start: 1
     falloff_end: 1.25
-    strength: 0.154
+    strength: 0.1657
     slide: true
   - name: corrugator_R
     type: linear
+    spread: 1.5
     attachment: {at: glabella, offset: [4.32, -6.8, 7.24]}
     insertion: {at: brow_R_mid, offset: [-3.07, 0.51, 7.73]}
     angle: 43.35
-    strength: 0.13
+    strength: 0.1617
     slide: true
   - name: corrugator_L
     type: linear
+    spread: 1.5
     attachment: {at: glabella, offset: [-4.32, -6.8, 7.24]}
     insertion: {at: brow_L_mid, offset: [3.07, 0.51, 7.73]}
     angle: 43.35
-    strength: 0.13
+    strength: 0.1617
     slide: true
   - name: orbicularis_oculi_R
     type: sphincter
+    spread: 0.5
     center: {at: eye_R_center, offset: [-2.06, -0.02, -0.05]}
     width: 6.8
     height: 21.25
     depth: 5.05
     inner: 0
-    strength: 0.374
-    protrude: 0.34
+    strength: 0.3761
+    protrude: 0.3419
     sector: [149.15, 342.73]
     sideways: 0.02
     profile: smooth
   - name: orbicularis_oculi_L
     type: sphincter
+    spread: 0.5
     center: {at: eye_L_center, offset: [2.06, -0.02, -0.05]}
     width: 6.8
     height: 21.25
     depth: 5.05
     inner: 0
-    strength: 0.374
-    protrude: 0.34
+    strength: 0.3761
+    protrude: 0.3419
     sector: [-162.73, 30.85]
     sideways: 0.02
     profile: smooth
   - name: levator_nasi_R
     type: linear
+    spread: 1.5
     attachment: {at: eye_R_inner, offset: [-0.03, 5.77, 3.26]}
     insertion: {at: nostril_R, offset: [-3.01, 0.65, 1.07]}
     angle: 29.29
-    strength: 0.12
+    strength: 0.1572
     slide: true
   - name: levator_nasi_L
     type: linear
+    spread: 1.5
     attachment: {at: eye_L_inner, offset: [0.03, 5.77, 3.26]}
     insertion: {at: nostril_L, offset: [3.01, 0.65, 1.07]}
     angle: 29.29
-    strength: 0.12
+    strength: 0.1572
     slide: true
   - name: levator_labii_R
     type: linear
+    spread: 1
     attachment: {at: eye_R_center, offset: [0, -1.1, 1.3]}
     insertion: {at: upper_lip_center, offset: [-2.01, 0.37, -0.77]}
     angle: 24.5
     falloff_start: 4.87
     falloff_end: 6.76
-    strength: 0.132
+    strength: 0.2093
     slide: true
   - name: levator_labii_L
     type: linear
+    spread: 1
     attachment: {at: eye_L_center, offset: [0, -1.1, 1.3]}
     insertion: {at: upper_lip_center, offset: [2.01, 0.37, -0.77]}
     angle: 24.5
     falloff_start: 4.87
     falloff_end: 6.76
-    strength: 0.132
+    strength: 0.2093
     slide: true
   - name: zygomatic_minor_R
     type: linear
+    spread: 1
     attachment: {at: cheekbone_R, offset: [0, 0, -0.5]}
     insertion: {at: upper_lip_center, offset: [-1.7, -0.3, -0.5]}
     angle: 25
-    strength: 0.12
+    strength: 0.123
     slide: true
   - name: zygomatic_minor_L
     type: linear
+    spread: 1
     attachment: {at: cheekbone_L, offset: [0, 0, -0.5]}
     insertion: {at: upper_lip_center, offset: [1.7, -0.3, -0.5]}
     angle: 25
-    strength: 0.12
+    strength: 0.123
     slide: true
   - name: zygomatic_major_R
     type: linear
     attachment: {at: zygomatic_origin_R, offset: [-1.86, 2.19, -3.25]}
     insertion: {at: lip_corner_R, offset: [-0.71, 0.49, -1.39]}
     angle: 26.1
-    strength: 0.181
+    strength: 0.1807
   - name: zygomatic_major_L
     type: linear
     attachment: {at: zygomatic_origin_L, offset: [1.86, 2.19, -3.25]}
     insertion: {at: lip_corner_L, offset: [0.71, 0.49, -1.39]}
     angle: 26.1
-    strength: 0.181
+    strength: 0.1807
   - name: buccinator_R
     type: linear
+    spread: 0.5
     attachment: {at: lip_corner_R, offset: [-0.81, 2.04, -3.48]}
     insertion: {at: lip_corner_R, offset: [-0.04, -0.62, -0.18]}
     angle: 24.97
-    strength: 0.217
+    strength: 0.233
   - name: buccinator_L
     type: linear
+    spread: 0.5
     attachment: {at: lip_corner_L, offset: [0.81, 2.04, -3.48]}
     insertion: {at: lip_corner_L, offset: [0.04, -0.62, -0.18]}
     angle: 24.97
-    strength: 0.217
+    strength: 0.233
   - name: risorius_R
     type: linear
     attachment: {at: lip_corner_R, offset: [-5.2, -1.39, -4.49]}
     insertion: {at: lip_corner_R, offset: [-0.3, -0.17, -0.86]}
     angle: 19.9
-    strength: 0.148
+    strength: 0.1475
   - name: risorius_L
     type: linear
     attachment: {at: lip_corner_L, offset: [5.2, -1.39, -4.49]}
     insertion: {at: lip_corner_L, offset: [0.3, -0.17, -0.86]}
     angle: 19.9
-    strength: 0.148
+    strength: 0.1475
   - name: depressor_anguli_R
     type: linear
+    spread: 1.5
     attachment: {at: chin, offset: [-5.14, -2.7, -3.23]}
     insertion: {at: lip_corner_R, offset: [-0.6, -0.38, -0.61]}
     angle: 16.45
-    strength: 0.08
+    strength: 0.1131
     slide: true
   - name: depressor_anguli_L
     type: linear
+    spread: 1.5
     attachment: {at: chin, offset: [5.14, -2.7, -3.23]}
     insertion: {at: lip_corner_L, offset: [0.6, -0.38, -0.61]}
     angle: 16.45
-    strength: 0.08
+    strength: 0.1131
     slide: true
   - name: depressor_labii_R
     type: linear
+    spread: 1
     attachment: {at: chin, offset: [-1.79, -1.78, -2.47]}
     insertion: {at: lower_lip_center, offset: [-0.86, 0.07, -0.34]}
     angle: 23.85
     falloff_start: 3.64
     falloff_end: 7.32
-    strength: 0.138
+    strength: 0.1765
     slide: true
   - name: depressor_labii_L
     type: linear
+    spread: 1
     attachment: {at: chin, offset: [1.79, -1.78, -2.47]}
     insertion: {at: lower_lip_center, offset: [0.86, 0.07, -0.34]}
     angle: 23.85
     falloff_start: 3.64
     falloff_end: 7.32
-    strength: 0.138
+    strength: 0.1765
     slide: true
   - name: lid_upper_R
     type: eyelid
@@ -320,41 +340,45 @@ muscles:
     objects: [M_Face, M_EyeLashes]
   - name: procerus
     type: linear
+    spread: 1.5
     attachment: {at: nose_bridge, offset: [0, -1.2, 0.2]}
     insertion: {at: glabella, offset: [0, 0.8, 0]}
     angle: 35
-    strength: 0.12
+    strength: 0.1499
     slide: true
   - name: mentalis
     type: sphincter
+    spread: 1
     center: mouth_center
     width: 12.72
     height: 12.86
     depth: 3.44
     inner: 0
-    strength: 0.72
-    protrude: 0.67
+    strength: 0.7377
+    protrude: 0.6865
     sector: [179.04, 360.99]
     sideways: 0
     profile: smooth
   - name: orbicularis_oris
     type: sphincter
+    spread: 0.5
     center: mouth_center
     width: 8.31
     height: 2.3
     depth: 2.29
     inner: 0.44
-    strength: 0.23
-    protrude: 0.33
+    strength: 0.2878
+    protrude: 0.4128
   - name: lips_pucker
     type: sphincter
+    spread: 0.5
     center: mouth_center
     width: 18.31
     height: 5.49
     depth: 4.73
     inner: 0
-    strength: 0.15
-    protrude: 0.83
+    strength: 0.1527
+    protrude: 0.8451
   - name: jaw
     type: jaw
     pivot: jaw_hinge

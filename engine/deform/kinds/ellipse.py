@@ -10,7 +10,7 @@ import numpy as np
 from engine.core.schema import Field
 from engine.deform.basis import Basis
 from engine.deform.registry import ZONES, BuildContext, DeformerType, register
-from engine.deform.zone import MOTION_FIELDS, fade, motion_basis
+from engine.deform.zone import MOTION_FIELDS, fade, feather_of, motion_amount, motion_basis
 
 RIM = 48  # outline points
 
@@ -49,7 +49,8 @@ def _build(params: dict[str, Any], ctx: BuildContext) -> Basis:
         raise ctx.fail("the ellipse selects no vertex of the mesh (check its center, radii, depth and 'objects')",
                        params["__line__"])
     index, e = index[keep], e[keep]
-    return motion_basis(params, ctx, index, fade(1.0 - e, params["feather"]), 2.0 * radii[1])
+    feather = feather_of(params, motion_amount(params, 2.0 * radii[1]), min(radii))
+    return motion_basis(params, ctx, index, fade(1.0 - e, feather), 2.0 * radii[1])
 
 
 def _outline(params: dict[str, Any], ctx: BuildContext) -> np.ndarray:
@@ -66,7 +67,8 @@ ELLIPSE = register(DeformerType(
      "normal": Field("vec3", "the ellipse's plane faces this way, mesh coordinates (default: the scene's front)"),
      "depth": Field("float", "vertices within this distance of the plane (default: the larger radius)",
                     extra={"positive": True}),
-     "feather": Field("float", "fraction of the radius over which the motion fades to 0 at the rim", default=0.5,
+     "feather": Field("feather", "fraction of the radius over which the motion fades to 0 at the rim (auto: as "
+                      "narrow as the zone's range allows without creasing)", default="auto",
                       extra={"min": 0.0, "max": 1.0}),
      "objects": Field("str_list", "objects whose vertices the zone may select (default: mesh.select)"),
      **MOTION_FIELDS},

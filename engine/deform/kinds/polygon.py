@@ -10,7 +10,16 @@ import numpy as np
 from engine.core.schema import Field
 from engine.deform.basis import Basis
 from engine.deform.registry import ZONES, BuildContext, DeformerType, register
-from engine.deform.zone import MOTION_FIELDS, ZONE_FIELDS, fade, motion_basis, select_inside, zone_corners
+from engine.deform.zone import (
+    MOTION_FIELDS,
+    ZONE_FIELDS,
+    fade,
+    feather_of,
+    motion_amount,
+    motion_basis,
+    select_inside,
+    zone_corners,
+)
 
 
 def in_polygon(coords: np.ndarray, corners: np.ndarray) -> np.ndarray:
@@ -41,7 +50,9 @@ def _build(params: dict[str, Any], ctx: BuildContext) -> Basis:
     coords = ctx.to_frame(ctx.mesh.rest[index])
     extent = np.ptp(corners[:, :2], axis=0)
     # the fade is measured against half the smaller extent: the distance from the edge to the middle
-    weight = fade(edge_distance(coords, corners) / (0.5 * float(extent.min())), params["feather"])
+    half = 0.5 * float(extent.min())
+    feather = feather_of(params, motion_amount(params, float(extent[1])), half)
+    weight = fade(edge_distance(coords, corners) / half, feather)
     return motion_basis(params, ctx, index, weight, float(extent[1]))
 
 

@@ -7,11 +7,10 @@ from typing import Any
 
 import numpy as np
 
-from engine.core.numeric import slide
 from engine.core.schema import Field
 from engine.deform.basis import BLEND, Basis
 from engine.deform.registry import ZONES, BuildContext, DeformerType, register
-from engine.deform.zone import ZONE_FIELDS, fade, select_inside, zone_corners
+from engine.deform.zone import ZONE_FIELDS, fade, feather_of, select_inside, zone_corners, zone_slide
 
 
 def in_triangle(coords: np.ndarray, corners: np.ndarray) -> np.ndarray:
@@ -28,9 +27,11 @@ def in_triangle(coords: np.ndarray, corners: np.ndarray) -> np.ndarray:
     return np.all(s >= 0.0, axis=1) | np.all(s <= 0.0, axis=1)
 
 
-def triangle_delta(coords: np.ndarray, corners: np.ndarray, root: int, feather: float = 0.0) -> np.ndarray:
+def triangle_delta(coords: np.ndarray, corners: np.ndarray, root: int, feather: float = 0.0,
+                   side_feather: float | None = None) -> np.ndarray:
     """V' = V + c · w · (V − A) with w = (|CS| − d) / |CS| (eq. 1.12): full pull on the line from the root A
-    to S, the midpoint of the opposite side, fading to nothing at that side's ends."""
+    to S, the midpoint of the opposite side, fading to nothing at that side's ends. ``feather`` fades toward
+    the far side, ``side_feather`` (default the same) toward the sides AB and AC."""
     a = corners[root]
     b, c = corners[(root + 1) % 3], corners[(root + 2) % 3]
     s = 0.5 * (b + c)
@@ -42,20 +43,34 @@ def triangle_delta(coords: np.ndarray, corners: np.ndarray, root: int, feather: 
     d = np.abs(rel[:, 0] * axis[1] - rel[:, 1] * axis[0])
     w = np.clip((half - d) / half, 0.0, 1.0)
     along = rel @ axis / length  # 0 at the root, 1 on the far side
-    lateral = d / np.maximum(along * half, 1e-12)  # 0 on the axis, 1 on the sides AB and AC
-    w = w * fade(1.0 - along, feather) * fade(1.0 - lateral, feather)
-    return w[:, None] * (coords - a)
+    # the side fades are bands of one width along AB and AC (a fraction of the far side's half-width), not a
+    # fraction of the local width: that narrowed to nothing at the root and folded the skin there
+    inside_side = (along * half - d) / half  # 0 on the sides AB and AC, growing inward
+    edge = fade(1.0 - along, feather)
+    # V − A in the front plane (the thesis' formula is 2D): the same motion for every depth at one place, so a
+    # fold of the skin seen end-on (the lip seam at the mouth corner) moves as one piece instead of folding over;
+    # in 3D (the root floats centimetres in front of the skin) the depth part folded the mouth corners
+    pull = coords - a
+    pull[:, 2] = 0.0
+    w = w * edge * fade(inside_side, feather if side_feather is None else side_feather)
+    return w[:, None] * pull
 
 
 def _build(params: dict[str, Any], ctx: BuildContext) -> Basis:
     corners = zone_corners(params, ctx, 3, "triangle")
     index = select_inside(params, ctx, corners, in_triangle)
-    delta = ctx.from_frame(triangle_delta(ctx.to_frame(ctx.mesh.rest[index]), corners, params["root"],
-                                          params["feather"]))
+    root = params["root"]
+    b, c = corners[(root + 1) % 3], corners[(root + 2) % 3]
+    length = float(np.linalg.norm((0.5 * (b + c) - corners[root])[:2]))  # how far the far side moves at c = 1
+    half = 0.5 * float(np.linalg.norm((b - c)[:2]))
+    delta = ctx.from_frame(triangle_delta(ctx.to_frame(ctx.mesh.rest[index]), corners, root,
+                                          feather_of(params, length, length),
+                                          # the sides move at most a quarter of |AS| (w·|V − A| peaks mid-way)
+                                          feather_of(params, 0.25 * length, half)))
     if params["slide"]:
         # The root of a tilted zone usually floats in front of or behind the skin; moving straight away from
         # it would push the skin into the head or lift it off.
-        delta = slide(delta, ctx.mesh.normals[index])
+        delta = zone_slide(delta, ctx.mesh.normals[index])
     return Basis.linear(index, delta, BLEND)
 
 

@@ -28,7 +28,9 @@ def _build(params: dict[str, Any], ctx: BuildContext) -> Basis:
     right = ctx.mesh.frame[0]
     weight = lid_weights(ctx.mesh.rest[index], center, axis, lid, right, params["margin"], params["hold"],
                          params["reach"], width, params["shell"] * radius)
-    return rotation_basis(params, ctx, index, weight, center, axis, angle)
+    # arc: where the weight fades (the lid's inner surface, the skin toward the brow) points turn on their
+    # circle about the eye centre instead of cutting the chord through the eyeball
+    return rotation_basis(params, ctx, index, weight, center, axis, angle, arc=True)
 
 
 EYELID = register(DeformerType(

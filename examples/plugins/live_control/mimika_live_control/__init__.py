@@ -5,6 +5,7 @@ Send UDP datagrams of JSON to 127.0.0.1:9870 (``MIMIKA_LIVE_PORT`` changes the p
     {"values": {"brow_R": 0.3}}                 zone/muscle contractions
     {"expression": {"joy": 0.8}}                 expressions / action units (AU12, AU12L …), resolved by FACS
     {"reset": true, "expression": {"anger": 1}}  start from neutral first
+    {"say": "Hello there."}                      speak a line (espeak-ng), with sound, lips in sync
 
 Messages larger than ``max_size`` bytes, non-JSON, or naming unknown things are ignored and counted in
 ``malformed``; nothing a sender does can raise into the editor.
@@ -39,8 +40,11 @@ class LiveControl(System):
         self.applied = 0
         self.malformed = 0
         self.sock: socket.socket | None = None
+        self.speaker = None  # a game.speech.player.SpeechPlayer, made on the first 'say'
+        self.app: App | None = None
 
     def start(self, app: App) -> None:
+        self.app = app
         self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
         self.sock.bind((self.host, self.port))
         self.sock.setblocking(False)
@@ -63,14 +67,18 @@ class LiveControl(System):
                 self.malformed += 1
             else:
                 self.applied += 1
+        if self.speaker is not None:
+            self.speaker.update(app, dt)
 
     def _apply(self, data: bytes, facs) -> bool:
         try:
             message = json.loads(data.decode("utf-8"))
         except (UnicodeDecodeError, ValueError):
             return False
-        if not isinstance(message, dict) or not set(message) <= {"values", "expression", "reset"}:
+        if not isinstance(message, dict) or not set(message) <= {"values", "expression", "reset", "say"}:
             return False
+        if "say" in message:
+            return set(message) == {"say"} and self._say(message["say"])
         values = message.get("values", {})
         terms = message.get("expression", {})
         if not isinstance(values, dict) or not isinstance(terms, dict):
@@ -89,6 +97,19 @@ class LiveControl(System):
             reset()
         for name, value in targets.items():
             contraction(name).set(value)
+        return True
+
+    def _say(self, text: object) -> bool:
+        if not isinstance(text, str) or not text.strip() or self.app is None:
+            return False
+        from game.speech.player import SpeechPlayer
+
+        if self.speaker is None:
+            self.speaker = SpeechPlayer()
+        try:
+            self.speaker.say(self.app, text)
+        except MimikaError:  # no espeak-ng, an unknown voice: the sender's problem, not the editor's
+            return False
         return True
 
     def stop(self, app: App) -> None:

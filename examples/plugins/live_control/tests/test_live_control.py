@@ -69,3 +69,17 @@ def test_a_flood_is_bounded_per_frame(live):
     app.step(1 / 60)
     app.step(1 / 60)
     assert plugin.malformed == 0
+
+
+def test_say_speaks_a_line(live):
+    app, plugin, send = live
+    send(json.dumps({"say": "Papa."}).encode())
+    jaw = []
+    for _ in range(40):
+        app.step(1 / 60)
+        jaw.append(contraction("jaw").value)
+    assert plugin.applied == 1 and max(jaw) > 0.3  # the 'a' opens the jaw
+    send(json.dumps({"say": 3}).encode())
+    send(json.dumps({"say": "hi", "values": {}}).encode())
+    app.step(1 / 60)
+    assert plugin.malformed == 2

@@ -5,7 +5,9 @@ expressions over time, blending from one line's mood to the next.
     [sadness 0.6] Sadly, the weather will not improve.
     Untagged lines are read with a neutral face.
 
-The file comes from the constructor or ``MIMIKA_PRESENTER_TEXT``; without one the plugin stays idle.
+The file comes from the constructor or ``MIMIKA_PRESENTER_TEXT``; without one the plugin stays idle. With
+``speak=True`` (or ``MIMIKA_PRESENTER_SPEAK=1``) the presenter says each line (espeak-ng, with sound in the
+editor, lips in sync: game.speech), in its mood, and each line lasts as long as it takes to say.
 """
 
 from __future__ import annotations
@@ -58,11 +60,16 @@ class TextPresenter(System):
     after = ("input",)
     before = ("selection",)
 
-    def __init__(self, path: str | Path | None = None, blend: float = 0.5) -> None:
+    def __init__(self, path: str | Path | None = None, blend: float = 0.5, speak: bool | None = None,
+                 pause: float = 0.3) -> None:
         source = path or os.environ.get("MIMIKA_PRESENTER_TEXT")
         self.path = Path(source) if source else None
         self.blend = blend
+        self.speak = os.environ.get("MIMIKA_PRESENTER_SPEAK") == "1" if speak is None else speak
+        self.pause = pause  # seconds between spoken lines
         self.lines: list[Line] = []
+        self.spoken: list = []  # per line: (viseme timeline, WAV bytes) when speaking
+        self.speaker = None
         self.current = -1
 
     def start(self, app: App) -> None:
@@ -75,6 +82,21 @@ class TextPresenter(System):
                 app.report(f"presenter: no expression named {', '.join(sorted(unknown))}; read neutral")
                 self.lines = [Line(None if ln.mood in unknown else ln.mood, ln.intensity, ln.text, ln.start,
                                    ln.duration) for ln in self.lines]
+            if self.speak:
+                self._prepare_speech(app, facs)
+
+    def _prepare_speech(self, app: App, facs) -> None:
+        """Synthesise every line in its mood; the timing follows the speech."""
+        from game.speech.player import SpeechPlayer
+
+        self.speaker = SpeechPlayer()
+        t = 0.0
+        for line in self.lines:
+            mood = facs.resolve({line.mood: line.intensity}) if line.mood else {}
+            timeline, wav = self.speaker.prepare(app, line.text, mood)
+            self.spoken.append((timeline, wav))
+            line.start, line.duration = t, timeline.duration + self.pause
+            t += line.duration
 
     def terms_at(self, t: float) -> dict[str, float]:
         """The face at time t: this line's mood, blending in from the previous line's over ``blend`` s."""
@@ -101,8 +123,12 @@ class TextPresenter(System):
         if index is not None and index != self.current:
             self.current = index
             app.report(f"presenter: {self.lines[index].text}")
+            if self.speaker is not None:
+                self.speaker.play(*self.spoken[index])
         if index is None and self.current == len(self.lines):
             return
         if index is None:
             self.current = len(self.lines)  # finished: back to neutral once
         apply_face(app.get(SceneState).scene.spec.facs, self.terms_at(self.t))
+        if self.speaker is not None:
+            self.speaker.update(app, dt)  # the mouth (and brows, blinks) of the line on top of the mood

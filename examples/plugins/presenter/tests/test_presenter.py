@@ -45,3 +45,22 @@ def test_plays_the_moods_over_time(tmp_path):
     assert all(contraction(n).value == 0.0 for n in sad)
     assert app.disabled == {}
     app.stop()
+
+
+def test_speaks_its_lines_in_their_moods(tmp_path):
+    (tmp_path / "news.txt").write_text("[joy] Papa.\nBob.\n")
+    app = make_app(load_scene(ROOT / "data" / "default.yaml"))
+    presenter = TextPresenter(tmp_path / "news.txt", speak=True)
+    presenter.plugin = True
+    app.add_system(presenter)
+    app.step(1 / 60)
+    first, second = presenter.lines
+    assert second.start == pytest.approx(first.duration) and 0.5 < first.duration < 2.0  # as long as the speech
+    jaw, smile = [], []
+    for _ in range(int(first.duration * 60)):
+        app.step(1 / 60)
+        jaw.append(contraction("jaw").value)
+        smile.append(contraction("zygomatic_major_R").value)
+    assert max(jaw) > 0.3 and min(smile[20:-5]) > 0.3  # it speaks ("a" opens the jaw) while it smiles
+    assert app.disabled == {}
+    app.stop()

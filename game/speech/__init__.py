@@ -1,0 +1,1 @@
+"""Speech for the face: espeak-ng synthesis with phoneme timing, PocketSphinx alignment, viseme timelines."""
