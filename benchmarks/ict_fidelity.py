@@ -178,7 +178,7 @@ EXTRA = """
 
 The ratio goal is met everywhere: strengths in game/rig/standard.py (and the AU weights in data/facs.yaml where an
 AU mixes muscles) are set so that intensity 1.0 moves as far as the artist's shape. The cosine goal is a matter of
-shape. Until the muscles had `spread` (docs/scene-format.md: the pull blurred along the skin over 0.3–2 cm, as
+shape. Until the muscles had `spread` (docs/scene-format.md: the pull blurred along the skin over 0.5–1.5 cm, as
 skin is one elastic sheet) seven AUs stayed below it (AU1 0.80, AU6 0.76, AU9 0.82, AU10 0.81, AU15 0.80,
 AU16 0.79, AU22 0.83): a Waters cone stops at its edge and the artist's fields fade out over centimetres. Per-muscle
 widths chosen by coordinate descent against these shapes, strengths rescaled to ratio 1, and a new placement of

@@ -56,6 +56,33 @@ def test_untextured_material_renders_its_mtl_colour(gl_window, tmp_path):
     assert centre[0] > 2.5 * centre[1] and centre[0] > 2.5 * centre[2], centre
 
 
+def test_scene_material_overrides_recolour_and_blend_without_touching_the_mtl(gl_window, tmp_path):
+    """mesh.materials: a red MTL colour turned blue by the scene, and made half see-through (the green back sheet
+    shows); an unknown material or a colour out of range names its line."""
+    from engine.core.errors import MimikaError
+    from engine.scene.build import load_scene
+
+    scene = _grid_with_material(tmp_path, "0.9 0.1 0.1", None)
+    mtl = (tmp_path / "grid.mtl").read_text()
+    text = SCENE.replace("  select: [front]\n", "  select: [front]\n  materials:\n    front: MATERIAL\n")
+    write(scene, text.replace("MATERIAL", "{diffuse: [0.1, 0.1, 0.9]}"))
+    blue, _ = _render(scene)
+    write(scene, text.replace("MATERIAL", "{diffuse: [0.9, 0.9, 0.9], opacity: 0.5}"))
+    faded, renderer = _render(scene)
+    c = (slice(SIZE // 2 - 4, SIZE // 2 + 4),) * 2
+    b, f = blue[c].reshape(-1, 3).mean(axis=0), faded[c].reshape(-1, 3).mean(axis=0)
+    assert b[2] > 2.5 * b[0], b
+    assert f[1] > f[0] + 25, f  # green from behind comes through
+    assert renderer.batches[0].blend_textured
+    assert (tmp_path / "grid.mtl").read_text() == mtl
+    write(scene, text.replace("front: MATERIAL", "frnt: {opacity: 0.5}"))
+    with pytest.raises(MimikaError, match=r"scene\.yaml:5: 'materials' names 'frnt'.*did you mean 'front'"):
+        load_scene(scene)
+    write(scene, text.replace("MATERIAL", "{diffuse: [2, 0, 0]}"))
+    with pytest.raises(MimikaError, match=r"scene\.yaml:5: 'diffuse' of material 'front' must be 3 numbers"):
+        load_scene(scene)
+
+
 def test_texture_alpha_is_blended_over_what_lies_behind(gl_window, tmp_path):
     """Half-transparent white in front of the green back sheet: the pixel is between the two, and only the
     see-through material goes to the transparent pass."""

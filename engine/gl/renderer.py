@@ -34,7 +34,8 @@ class Batch:
 
 
 def material_table(materials: list[Material], maps: list[tuple[bool, bool]]) -> np.ndarray:
-    """The std140 array of shaders/face.frag's ``Material``: diffuse+opacity, specular+shininess, map flags."""
+    """The std140 array of shaders/materials.glsl's ``Material``: diffuse+opacity, specular+shininess, map
+    flags."""
     table = np.zeros((max(len(materials), 1), 12), np.float32)
     for i, (mat, (diffuse, normal)) in enumerate(zip(materials, maps, strict=True)):
         table[i, :4] = (*mat.diffuse, mat.opacity if mat.opacity > 0.0 else 0.15)

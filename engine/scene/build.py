@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -56,6 +56,7 @@ def build_scene(spec: SceneSpec, obj: ObjData | None = None) -> Scene:
                          spec.path, spec.lines.get("mesh.draw", spec.lines["mesh"]))
     select = spec.select if spec.select is not None else draw
     _check_parts(spec, obj, select, "select")
+    obj = _with_materials(spec, obj)
     mesh = build_mesh(obj, draw, spec.up, spec.front)
     if not mesh.size > 0.0:  # the camera distance and every tolerance are multiples of the size
         raise SceneError("the drawn mesh has no extent: all its vertices are at the same point", obj.path)
@@ -73,6 +74,22 @@ def build_scene(spec: SceneSpec, obj: ObjData | None = None) -> Scene:
     if errors:
         raise SceneErrors.of(errors, str(spec.path))
     return Scene(spec, obj, mesh, bases, list(obj.warnings), ctx)
+
+
+def _with_materials(spec: SceneSpec, obj: ObjData) -> ObjData:
+    """The OBJ with the scene's ``mesh.materials`` overrides applied (the file's own data is not changed)."""
+    if not spec.materials:
+        return obj
+    materials = dict(obj.materials)
+    for name, values in spec.materials.items():
+        if name not in materials:
+            known = sorted(materials)
+            raise SceneError(f"'materials' names '{name}', but the OBJ's materials are: {', '.join(known) or 'none'}"
+                             f"{did_you_mean(name, known)}", spec.path, values["__line__"])
+        changes = {k: (tuple(v) if k == "diffuse" else v) for k, v in values.items()
+                   if not k.startswith("__") and v is not None}
+        materials[name] = replace(materials[name], **changes)
+    return replace(obj, materials=materials)
 
 
 def build_deformer(spec: DeformerSpec, ctx: BuildContext) -> Basis:

@@ -44,6 +44,12 @@ MESH_FIELDS = {
     "select": Field("str_list", "objects zones select vertices from (default: the drawn objects)"),
     "double_sided": Field("bool", "draw back faces too (for open or inconsistently wound meshes); off culls "
                           "them, which halves the shading work", default=False),
+    "materials": Field("mapping", "per-material overrides of the MTL file: {NAME: {diffuse, opacity}}"),
+}
+
+MATERIAL_FIELDS = {
+    "diffuse": Field("vec3", "base colour (MTL Kd), each 0-1"),
+    "opacity": Field("float", "1 opaque, below 1 blended (MTL d)", extra={"min": 0.0, "max": 1.0}),
 }
 
 MESH_DEFAULTS = {key: f.default for key, f in MESH_FIELDS.items()}
@@ -119,6 +125,7 @@ class SceneSpec:
     raw: LineDict = field(repr=False, default_factory=LineDict)
     facs: Facs = field(default_factory=Facs)  # action units and expressions, checked against the deformers
     files: list[Path] = field(default_factory=list)  # files the deformers read (hot reload watches them)
+    materials: dict[str, dict[str, Any]] = field(default_factory=dict)  # mesh.materials overrides (+ "__line__")
 
     def deformer(self, name: str) -> DeformerSpec | None:
         return next((d for d in self.deformers if d.name == name), None)
@@ -225,6 +232,7 @@ def load_scene_spec(path: Path | str, reserved_keys: dict[str, str] | None = Non
         ctx.raise_gathered()  # the scene must be a mapping
 
     up, front, units, draw, select, double_sided = "+y", "+z", None, None, None, False
+    materials: dict[str, dict[str, Any]] = {}
     obj_path = path.parent
     mesh_node = doc.get("mesh")
     with ctx.attempt():
@@ -232,6 +240,14 @@ def load_scene_spec(path: Path | str, reserved_keys: dict[str, str] | None = Non
         mesh = check_mapping(ctx, top["mesh"], MESH_FIELDS, "'mesh'") if top["mesh"] is not None else MESH_DEFAULTS
         up, front, units, draw, select = mesh["up"], mesh["front"], mesh["units"], mesh["draw"], mesh["select"]
         double_sided = mesh["double_sided"]
+        for name, node in (mesh["materials"] or {}).items():
+            with ctx.attempt():
+                values = check_mapping(ctx, node, MATERIAL_FIELDS, f"material '{name}'")
+                for key in ("diffuse",):
+                    if values[key] is not None and not all(0.0 <= c <= 1.0 for c in values[key]):
+                        raise ctx.fail(f"'{key}' of material '{name}' must be 3 numbers from 0 to 1",
+                                       node.line_of(key))
+                materials[str(name)] = {**values, "__line__": mesh["materials"].line_of(name)}
         if AXES[up][0] * AXES[front][0] + AXES[up][1] * AXES[front][1] + AXES[up][2] * AXES[front][2] != 0:
             raise ctx.fail(f"'up' ({up}) and 'front' ({front}) must be different, perpendicular axes",
                            mesh_node.line_of("front"))
@@ -290,7 +306,7 @@ def load_scene_spec(path: Path | str, reserved_keys: dict[str, str] | None = Non
         select=select, double_sided=double_sided,
         lines={"mesh": doc.line_of("mesh"), **{f"mesh.{k}": v for k, v in mesh_node.key_lines.items()}},
         landmarks=landmarks, camera=cam, deformers=deformers, systems=list(systems), raw=doc,
-        facs=facs, files=_named_files(deformers),
+        facs=facs, files=_named_files(deformers), materials=materials,
     )
 
 

@@ -11,6 +11,9 @@ mesh:
   draw: [M_Face, M_BackHead, M_GumsTongue, M_Teeth, M_ScleraLeft, M_IrisLeft, M_ScleraRight, M_IrisRight,
          M_EyeLashes]
   select: [M_Face, M_BackHead]
+  # the kit's MTL has no textures: its lash cards, meant for an alpha texture, are drawn as a translucent shade
+  materials:
+    M_EyeLashes: {diffuse: [0.08, 0.06, 0.05], opacity: 0.45}
 landmarks: ict_landmarks.yaml
 camera:
   distance: 1.19  # from the face's front (the default target); the eye where it was at 1.4 from the box's centre
