@@ -182,6 +182,7 @@ def test_say_writes_an_mp4_with_a_sound_track(tmp_path, capsys):
     (["--text", "  "], "--text: the text is empty"),
     ([], "--text: say what?"),
     (["--text", "hi", "--out", "x.gif"], "--out: expected talk.mp4 or a frame pattern"),
+    (["--text", "hi", "--out", "talk.avi"], "--out: expected talk.mp4 or a frame pattern"),
     (["--text", "hi", "--emotion", "glee=1"], "--emotion: unknown action unit, expression or muscle 'glee'"),
     (["--audio", "missing.wav"], "--audio: file 'missing.wav' not found"),
     (["--audio", "BAD"], "is not a PCM WAV file"),

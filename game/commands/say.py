@@ -59,7 +59,7 @@ def _check(args: argparse.Namespace) -> tuple[Path, bool]:
         if args.wav is not None:
             raise UsageError("an MP4 carries its own sound; --wav goes with a frame pattern", "--wav")
     else:
-        if out.suffix.lower() in (".gif", ".png", ".jpg", ".jpeg") and "%" not in args.out:
+        if "%" not in args.out:
             raise UsageError(f"expected talk.mp4 or a frame pattern such as frames/f_%04d.png, got '{args.out}'",
                              "--out")
         check_pattern(args.out)
