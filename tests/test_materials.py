@@ -75,6 +75,13 @@ def test_scene_material_overrides_recolour_and_blend_without_touching_the_mtl(gl
     assert f[1] > f[0] + 25, f  # green from behind comes through
     assert renderer.batches[0].blend_textured
     assert (tmp_path / "grid.mtl").read_text() == mtl
+    rgba = np.zeros((4, 4, 4), np.uint8)
+    rgba[...] = (20, 200, 30, 255)
+    Image.fromarray(rgba).save(tmp_path / "green.png")
+    write(scene, text.replace("MATERIAL", "{diffuse: [1, 1, 1], diffuse_map: green.png}"))
+    green, _ = _render(scene)
+    g = green[c].reshape(-1, 3).mean(axis=0)
+    assert g[1] > 2 * g[0], g  # the scene's texture replaces the MTL's colour
     write(scene, text.replace("front: MATERIAL", "frnt: {opacity: 0.5}"))
     with pytest.raises(MimikaError, match=r"scene\.yaml:5: 'materials' names 'frnt'.*did you mean 'front'"):
         load_scene(scene)
@@ -167,3 +174,25 @@ def test_decoded_textures_are_cached_by_content_and_never_trusted_when_corrupt(t
     Image.fromarray(pixels[:, ::-1].copy()).save(image)  # the texture changed: another entry, new pixels
     assert np.array_equal(decode_image(image, cache), pixels[::-1, ::-1])
     assert len(list(cache.glob("*.npz"))) == 2
+
+
+def test_a_scene_texture_opens_ict_cornea_so_its_irises_show_and_the_lids_still_cover_them(tmp_path):
+    """ICT-FaceKit ships no textures: without one the sclera ball hides the iris ball inside it. The test scene
+    gives the sclera ict_eye.png (clear cornea, pupil) through mesh.materials; a blink still covers the iris."""
+    import subprocess
+    import sys
+
+    from tests.conftest import SCENES
+
+    def brown_pixels(*extra: str) -> int:
+        out = tmp_path / "eye.png"
+        result = subprocess.run([sys.executable, "-m", "game", "render", str(SCENES / "ict.yaml"), "--out", str(out),
+                                 "--size", "120x120", "--target", "eye_R_center", "--distance", "0.4",
+                                 "--no-plugins", *extra], capture_output=True, text=True, timeout=120)
+        assert result.returncode == 0, result.stderr
+        rgb = np.asarray(Image.open(out).convert("RGB")).astype(int)[40:80, 40:80]
+        return int(((rgb[..., 0] - rgb[..., 2] > 40) & (rgb[..., 0] > rgb[..., 1])).sum())
+
+    open_eye = brown_pixels()
+    assert open_eye > 30, "the iris must show through the cornea"
+    assert brown_pixels("--au", "AU45=1") < 0.1 * open_eye, "a closed lid covers it"

@@ -86,8 +86,8 @@ def _with_materials(spec: SceneSpec, obj: ObjData) -> ObjData:
             known = sorted(materials)
             raise SceneError(f"'materials' names '{name}', but the OBJ's materials are: {', '.join(known) or 'none'}"
                              f"{did_you_mean(name, known)}", spec.path, values["__line__"])
-        changes = {k: (tuple(v) if k == "diffuse" else v) for k, v in values.items()
-                   if not k.startswith("__") and v is not None}
+        changes = {k: (tuple(v) if k == "diffuse" else v.path if k == "diffuse_map" else v)
+                   for k, v in values.items() if not k.startswith("__") and v is not None}
         materials[name] = replace(materials[name], **changes)
     return replace(obj, materials=materials)
 

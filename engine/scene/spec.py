@@ -44,12 +44,15 @@ MESH_FIELDS = {
     "select": Field("str_list", "objects zones select vertices from (default: the drawn objects)"),
     "double_sided": Field("bool", "draw back faces too (for open or inconsistently wound meshes); off culls "
                           "them, which halves the shading work", default=False),
-    "materials": Field("mapping", "per-material overrides of the MTL file: {NAME: {diffuse, opacity}}"),
+    "materials": Field("mapping", "per-material overrides of the MTL file: {NAME: {diffuse, opacity, "
+                       "diffuse_map}}"),
 }
 
 MATERIAL_FIELDS = {
     "diffuse": Field("vec3", "base colour (MTL Kd), each 0-1"),
     "opacity": Field("float", "1 opaque, below 1 blended (MTL d)", extra={"min": 0.0, "max": 1.0}),
+    "diffuse_map": Field("path", "texture (MTL map_Kd), relative to the scene; its alpha is blended",
+                         extra={"suffixes": (".png", ".jpg", ".jpeg")}),
 }
 
 MESH_DEFAULTS = {key: f.default for key, f in MESH_FIELDS.items()}

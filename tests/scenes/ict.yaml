@@ -11,9 +11,16 @@ mesh:
   draw: [M_Face, M_BackHead, M_GumsTongue, M_Teeth, M_ScleraLeft, M_IrisLeft, M_ScleraRight, M_IrisRight,
          M_EyeLashes]
   select: [M_Face, M_BackHead]
-  # the kit's MTL has no textures: its lash cards, meant for an alpha texture, are drawn as a translucent shade
+  # The kit's MTL has no textures. Its lash cards, meant for an alpha texture, are drawn as a translucent shade;
+  # each eye is two balls, the sclera around the iris, and the sclera's texture must leave the cornea clear:
+  # ict_eye.png (ours) does, in the sclera's UVs (a polar projection about the front, 0.0035 per degree: the
+  # cornea's edge at 24° is r 0.085), with a limbal ring and a pupil; the iris ball shows through, brown.
   materials:
-    M_EyeLashes: {diffuse: [0.08, 0.06, 0.05], opacity: 0.45}
+    M_EyeLashes: {diffuse: [0.08, 0.06, 0.05], opacity: 0.2}
+    M_ScleraRight: {diffuse: [1, 1, 1], diffuse_map: ict_eye.png}
+    M_ScleraLeft: {diffuse: [1, 1, 1], diffuse_map: ict_eye.png}
+    M_IrisRight: {diffuse: [0.36, 0.23, 0.13]}
+    M_IrisLeft: {diffuse: [0.36, 0.23, 0.13]}
 landmarks: ict_landmarks.yaml
 camera:
   distance: 1.19  # from the face's front (the default target); the eye where it was at 1.4 from the box's centre
