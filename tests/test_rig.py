@@ -134,6 +134,8 @@ def test_gaze_and_lids_only_where_the_head_has_eyes(rigged):
     assert not any(m["type"] == "gaze" for m in without["muscles"])
     lids = next(m for m in with_eyes["muscles"] if m["name"] == "lid_upper_R")
     assert "M_EyeLashes" in lids["objects"], "lashes follow the lids"
+    assert with_eyes["mesh"]["materials"]["M_EyeLashes"]["opacity"] < 1, "untextured lash cards are a shade"
+    assert "materials" not in without["mesh"]
     assert "M_EyeLashes" in with_eyes["mesh"]["draw"] and "M_EyeOcclusion" not in with_eyes["mesh"]["draw"], \
         "shells that hug the eyeball (shading helpers) would hide the eyes"
     assert with_eyes["mesh"]["select"] == ["M_Face", "M_BackHead"], "the skin: the face and what is welded to it"

@@ -110,8 +110,10 @@ def classify(head: Head, marks: dict[str, Any], scale: float, skin: list[str]) -
               and centre[2] < mouth[2] and size[0] < 4.0 * half_mouth):
             rigid.append(name)  # teeth, tongue: behind the lips, follow the jaw
     draw = [name for name in head.parts if name not in shells]
+    shade = [mat for name in lashes if name not in shells for mat in dict.fromkeys(head.obj.parts[name].materials)
+             if mat in head.obj.materials and head.obj.materials[mat].diffuse_map is None]
     return Parts(draw=draw, skin=skin, eyes={s: v for s, v in eyes.items() if v}, lids=skin + lashes,
-                 jaw_rigid=rigid)
+                 jaw_rigid=rigid, shade=list(dict.fromkeys(shade)))
 
 
 def rig_head(obj_path: Path, up: str | None, front: str | None, units: str | None,

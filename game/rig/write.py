@@ -27,6 +27,7 @@ class Parts:
     eyes: dict[str, list[str]] = field(default_factory=dict)  # "R"/"L" -> eyeball objects
     lids: list[str] = field(default_factory=list)  # skin plus lashes
     jaw_rigid: list[str] = field(default_factory=list)  # teeth, tongue
+    shade: list[str] = field(default_factory=list)  # materials of lash cards without a texture to cut them out
 
 
 def landmarks_yaml(marks: dict[str, Any], source: str, units: str) -> str:
@@ -139,6 +140,9 @@ def scene_text(rig: Rig, scene_path: Path, landmarks_path: Path, facs_path: Path
         *([f"  units: {rig.units}"] if rig.units else []),
         f"  draw: {flow(rig.parts.draw)}",
         f"  select: {flow(rig.parts.skin)}",
+        *(["  materials:  # lash cards without an alpha texture: a translucent shade, not opaque black"]
+          + [f"    {name}: {{diffuse: [0.08, 0.06, 0.05], opacity: 0.2}}" for name in rig.parts.shade]
+          if rig.parts.shade else []),
         f"landmarks: {rel(landmarks_path)}",
         "camera:",
         f"  distance: {round(rig.camera_distance, 3):g}",
