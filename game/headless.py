@@ -6,11 +6,35 @@ and only changes contractions and the camera between frames (the influence is up
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping
+from contextlib import contextmanager
 
 import numpy as np
 
+from engine.ecs.app import App
 from engine.scene.build import Scene
+
+
+@contextmanager
+def command_app(scene: Scene, trust: bool, plugins: bool) -> Iterator[App]:
+    """The app a one-shot command (``render``, ``say``) renders with: a hidden EGL context, GL systems and the
+    scene's plugins; the context closes on the way out, whatever happens."""
+    from engine.gl.context import use_headless
+
+    use_headless(True)
+    from engine.ecs.plugins import add_plugins
+    from engine.ecs.runtime import make_app
+    from engine.gl.context import create_window
+    from engine.gl.systems import add_gl_systems
+
+    window = create_window(16, 16, visible=False, samples=0)
+    try:
+        app = make_app(scene)
+        add_gl_systems(app)
+        add_plugins(app, scene.spec.path, scene.spec.systems, trust=trust, entry_points=plugins)
+        yield app
+    finally:
+        window.close()
 
 
 class HeadlessRenderer:

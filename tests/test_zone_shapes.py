@@ -15,11 +15,15 @@ from engine.scene.build import load_scene
 from tests.conftest import ROOT
 from tests.test_gpu_cpu import TOLERANCE, gpu_and_cpu
 
-SHAPES = """\
+# The bundled head, read from the repository whatever the scene file's folder ({root}: the checkout).
+HEAD_MESH = """\
 mesh:
   obj: {root}/data/head/head.obj
   draw: [skin, eye_L, eye_R, mouth, ear_L, ear_R]
   select: [skin]
+"""
+
+SHAPES = HEAD_MESH + """\
 landmarks: {root}/data/head/landmarks.yaml
 zones:
   - name: cheek_R
@@ -108,11 +112,7 @@ def test_the_new_shapes_check_render_and_export(tmp_path):
 
 # --- painted zones: weights from a greyscale image in UV space or one weight per OBJ vertex ---
 
-PAINTED = """\
-mesh:
-  obj: {root}/data/head/head.obj
-  draw: [skin, eye_L, eye_R, mouth, ear_L, ear_R]
-  select: [skin]
+PAINTED = HEAD_MESH + """\
 zones:
   - name: cheek_paint
     shape: painted
@@ -259,11 +259,7 @@ def test_repainting_the_weights_reloads_only_that_zone(tmp_path):
 
 # --- the depth test: a flat zone whose corners lie on the skin takes the front-most surface inside it ---
 
-FLAT_CHIN = """\
-mesh:
-  obj: {root}/data/head/head.obj
-  draw: [skin, eye_L, eye_R, mouth, ear_L, ear_R]
-  select: [skin]
+FLAT_CHIN = HEAD_MESH + """\
 landmarks: {root}/data/head/landmarks.yaml
 zones:
   - name: chin_flat

@@ -6,8 +6,9 @@ drags its neighbourhood along. ``spread: σ`` (scene units) runs one implicit he
 follows the surface: it never jumps across the lips or onto an eyeball, which touch the skin in space but not
 along its edges. ``L`` is an edge-length-weighted graph Laplacian scaled so that it approximates the surface
 Laplacian whatever the vertex density (8 / ((valence_i + valence_j) · |e|²) per edge: exact on regular grids,
-and symmetric), so σ means the same on a 3k and a 300k vertex head. The system is symmetric positive definite
-and it is solved only around the deformer (a sparse LU of that neighbourhood). Diffusion keeps the total
+and symmetric), so σ means the same on a 3k and a 300k vertex head. The system is solved by sparse LU: one
+factorisation of the whole surface per width, shared by the deformers whose neighbourhood is most of it, and one
+of the neighbourhood alone for a small deformer on a large mesh. Diffusion keeps the total
 displacement, so peaks get lower; a spread muscle needs a larger strength for the same reach.
 """
 
@@ -38,7 +39,6 @@ class SurfaceGraph:
     index: np.ndarray  # (n,) sorted position indices
     points: np.ndarray  # (n, 3) their rest positions
     laplacian: sp.csr_matrix  # (n, n), symmetric
-    degree: np.ndarray  # (n,) its diagonal
     solvers: dict[float, SuperLU] = field(default_factory=dict)  # (I + σ²/2 L)⁻¹ of the whole, per width
     digest: str = ""  # of the points and the Laplacian: part of every cached result's key
 
@@ -59,10 +59,8 @@ def surface_graph(positions: np.ndarray, triangles: np.ndarray, index: np.ndarra
     valence = np.bincount(edges.ravel(), minlength=n).astype(np.float64)
     w = w * 8.0 / np.maximum(valence[edges[:, 0]] + valence[edges[:, 1]], 1.0)
     adjacency = sp.csr_matrix((np.r_[w, w], (rows, cols)), shape=(n, n))
-    degree = np.asarray(adjacency.sum(axis=1)).ravel()
-    laplacian = (sp.diags(degree) - adjacency).tocsr()
-    return SurfaceGraph(index, p, laplacian, degree, digest=key_of(p, laplacian.indptr, laplacian.indices,
-                                                                   laplacian.data))
+    laplacian = (sp.diags(np.asarray(adjacency.sum(axis=1)).ravel()) - adjacency).tocsr()
+    return SurfaceGraph(index, p, laplacian, digest=key_of(p, laplacian.indptr, laplacian.indices, laplacian.data))
 
 
 def diffuse(graph: SurfaceGraph, values: np.ndarray, sigma: float, support: np.ndarray | None = None) -> np.ndarray:

@@ -64,26 +64,15 @@ def run(args: argparse.Namespace) -> int:
     scene = load_scene_reporting(args.scene, reserved())
     view = parse_view(args, scene)
 
-    from engine.gl.context import use_headless
+    from game.headless import command_app
 
-    use_headless(True)
-    from engine.core.yamlio import atomic_write_bytes
-    from engine.ecs.components import RenderSettings
-    from engine.ecs.runtime import make_app
-    from engine.ecs.world import camera, set_contraction
-    from engine.gl.context import create_window
-    from engine.gl.offscreen import render_offscreen
-    from engine.gl.systems import add_gl_systems
-    from game.screenshots import encode
-
-    window = create_window(16, 16, visible=False, samples=0)
-    try:
-        app = make_app(scene)
-        add_gl_systems(app)
-        from engine.ecs.plugins import add_plugins
-
-        add_plugins(app, scene.spec.path, scene.spec.systems, trust=args.trust, entry_points=not args.no_plugins)
+    with command_app(scene, args.trust, not args.no_plugins) as app:
+        from engine.core.yamlio import atomic_write_bytes
+        from engine.ecs.components import RenderSettings
+        from engine.ecs.world import camera, set_contraction
+        from engine.gl.offscreen import render_offscreen
         from game.faces import face_terms, pose
+        from game.screenshots import encode
 
         faces = face_terms(args.expression, args.au, scene.spec.facs)
         if faces:
@@ -120,7 +109,5 @@ def run(args: argparse.Namespace) -> int:
         except OSError as exc:
             raise UsageError(f"cannot write '{out}': {exc.strerror}", "--out") from None
         app.stop()
-    finally:
-        window.close()
     print(f"wrote {out} ({width}x{height})")
     return 0

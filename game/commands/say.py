@@ -117,23 +117,14 @@ def run(args: argparse.Namespace) -> int:
     if args.timeline is not None:
         track.write_timeline(Path(args.timeline), timeline)
 
-    from engine.gl.context import use_headless
+    from game.headless import command_app
 
-    use_headless(True)
-    from engine.ecs.components import RenderSettings
-    from engine.ecs.plugins import add_plugins
-    from engine.ecs.runtime import make_app
-    from engine.ecs.world import camera
-    from engine.gl.context import create_window
-    from engine.gl.systems import add_gl_systems
-    from game.animate import Shot, animation_frames, write_pattern
-    from game.speech.audio import write_wav
+    with command_app(scene, args.trust, not args.no_plugins) as app:
+        from engine.ecs.components import RenderSettings
+        from engine.ecs.world import camera
+        from game.animate import Shot, animation_frames, write_pattern
+        from game.speech.audio import write_wav
 
-    window = create_window(16, 16, visible=False, samples=0)
-    try:
-        app = make_app(scene)
-        add_gl_systems(app)
-        add_plugins(app, scene.spec.path, scene.spec.systems, trust=args.trust, entry_points=not args.no_plugins)
         view.apply(camera())
         app.get(RenderSettings).mode = args.mode
         frames = animation_frames(app, Shot(timeline, fps, False), (width, height), args.samples)
@@ -151,7 +142,5 @@ def run(args: argparse.Namespace) -> int:
         except OSError as exc:
             raise UsageError(f"cannot write '{args.out}': {exc.strerror or exc}", "--out") from None
         app.stop()
-    finally:
-        window.close()
     print(summary)
     return 0
