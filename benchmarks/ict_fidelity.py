@@ -63,7 +63,11 @@ FACES = ("joy", "surprise", "sadness", "anger", "fear", "disgust", "contempt")
 
 
 def arkit_weights(terms: dict[str, float]) -> dict[str, float]:
-    """ARKit shape weights for a FACS recipe: an AU without a side drives both sides' shapes."""
+    """ARKit shape weights for a FACS recipe: an AU without a side drives both sides' shapes.
+
+    A weight is at most 1: ARKit's coefficients are defined on [0, 1] and each shape is sculpted at 1, the apex, so a
+    recipe's AU4 1.4 reaches the artist's apex, as it reaches ours (muscles clamp at 1), instead of extrapolating it.
+    """
     pairs = dict(PAIRS)
     out: dict[str, float] = {}
     for term, w in terms.items():
@@ -72,7 +76,7 @@ def arkit_weights(terms: dict[str, float]) -> dict[str, float]:
             shapes = [(pairs[name], 1.0)] if name in pairs else APPROXIMATE.get(name, [])
             for shape, k in shapes:
                 out[shape] = out.get(shape, 0.0) + w * k
-    return out
+    return {shape: min(w, 1.0) for shape, w in out.items()}
 
 
 def fit(field, target: np.ndarray) -> tuple[float, np.ndarray]:
@@ -219,7 +223,7 @@ def main(argv: list[str] | None = None) -> int:
 
 
 EXTRA = """
-## Which goals are not met, and why
+## How the goals are met
 
 The ratio goal is met everywhere: strengths in game/rig/standard.py (and the AU weights in data/facs.yaml where an
 AU mixes muscles) are set so that intensity 1.0 moves as far as the artist's shape — but for `AU12` and `AU15`,
@@ -229,18 +233,28 @@ shape. Until the muscles had `spread` (docs/scene-format.md: the pull blurred al
 skin is one elastic sheet) seven AUs stayed below it (AU1 0.80, AU6 0.76, AU9 0.82, AU10 0.81, AU15 0.80,
 AU16 0.79, AU22 0.83): a Waters cone stops at its edge and the artist's fields fade out over centimetres. Per-muscle
 widths chosen by coordinate descent against these shapes, strengths rescaled to ratio 1, and a new placement of
-the inner frontalis (a bounded Nelder-Mead search with the spread) lift them to 0.86–0.91. One AU stays below:
+the inner frontalis (a bounded Nelder-Mead search with the spread) lift them to 0.86–0.91. AU6 needed a new kind:
 
-- `AU6` (≈0.77): cheekSquint lifts the cheek to the jaw line and lowers the brow a little; the orbital
-  orbicularis is a sphincter sector, and with the lids it reaches 0.77; a search over its centre, radii, depth,
-  sector, sideways squeeze, push and spread gets 0.78, and the best non-negative mix of every muscle of the rig
-  (spread or not) and the lids 0.83. The field needs a muscle shape the rig does not have. A soft ellipsoidal
-  "cheek pad" moved along one direction (placed, sized and aimed by a Nelder-Mead search, spread 1 cm) was tried
-  with the orbicularis and the lids: 0.80; with two pads 0.81; with the levator labii and corrugator as well
-  0.83; only the non-negative mix of every muscle of that side and the midline (the lids at three
-  angles) and a pad reaches 0.86, which no AU made of a few
-  muscles can be. ARKit's field lifts the lower lid and cheek, carries the side of the face forward down to the
-  jaw line and the lip corner back; it is left as the one AU below the goal.
+- `AU6` (cheek raiser, 0.77 before; now 0.89, ratio 1.03). cheekSquint lifts the lower lid and the cheek, carries
+  the side of the face forward down to the jaw line, draws the lip corner back and out and the side of the head
+  around the ear a little down: the orbital orbicularis tightening, and mostly the tissue it pushes ahead of it.
+  The rig's orbicularis (a sphincter sector) with the lids reached 0.77; a search over its centre, radii, depth,
+  sector, sideways squeeze, push and spread 0.78; the best non-negative mix of every muscle of the rig 0.83, and
+  with an ellipsoidal "cheek pad" moved along one direction 0.80–0.86. AU6 now adds `cheek_pads_R/L` (kind `pads`,
+  engine/deform/kinds/pads.py, docs/scene-format.md) to the same orbicularis and lids: soft balls of tissue, each
+  carried along its own vector, the weight (1 − (d/r)²)² meeting 0 flat at the rim, spread 1 cm along the skin.
+  They stand for the malar fat pad and the cheek skin pushed up by the orbital orbicularis, not for a muscle: the
+  nasolabial end of the cheek with the lip corner (r 3.5 cm: up, out and back), the lower cheek down to the jaw
+  line (r 7 cm: forward) and the side of the head around the ear (r 7 cm: a little down). Their centres and radii
+  came from a greedy choice among skin points on a 1 cm grid and radii of 2–10 cm, then a bounded Nelder-Mead
+  search (centres within 1.5 cm of the skin, radii at most 7 cm); their moves are least squares against
+  cheekSquint minus what the orbicularis and the lids already do, whose AU6 weights are unchanged. So the moves
+  are fitted to ICT's shape, not measured anatomy; the L side is the mirror of R, and the rig places the centres
+  from the lip corner, eye centre and zygomatic origin and scales radii and moves with the head, so the
+  auto-rigged ICT gets 0.88 (ratio 1.07). The fit's cosine with 1, 2, 3, 4 and 5 pads: 0.83, 0.86, 0.89, 0.90,
+  0.92; from four on the search puts two pads almost on top of each other with opposite moves (a ring-shaped
+  field, moves cancelling), which was not kept. Joy, which fires AU6 at 1.0, went from 0.920 to 0.924 (ratio 1.01
+  to 1.06).
 
 ## Expression recipes and AU24
 

@@ -166,6 +166,21 @@ muscles:
     sector: [-155.51, 31.16]
     sideways: 0.05
     profile: smooth
+  # AU6's cheek pads as the standard rig places them (game/rig/standard.py), not tuned for this head
+  - name: cheek_pads_R
+    type: pads
+    spread: 1
+    pads:
+      - {center: {at: lip_corner_R, offset: [-0.79, 1.13, 1.38]}, radius: 3.52, move: [-0.198, 0.144, -0.297]}
+      - {center: {at: eye_R_center, offset: [-3.67, -1.67, -8.43]}, radius: 7.01, move: [0.003, -0.096, -0.025]}
+      - {center: {at: zygomatic_origin_R, offset: [-2.02, -5.33, -3.21]}, radius: 7, move: [-0.085, -0.062, 0.252]}
+  - name: cheek_pads_L
+    type: pads
+    spread: 1
+    pads:
+      - {center: {at: lip_corner_L, offset: [0.79, 1.13, 1.38]}, radius: 3.52, move: [0.198, 0.144, -0.297]}
+      - {center: {at: eye_L_center, offset: [3.67, -1.67, -8.43]}, radius: 7.01, move: [-0.003, -0.096, -0.025]}
+      - {center: {at: zygomatic_origin_L, offset: [2.02, -5.33, -3.21]}, radius: 7, move: [0.085, -0.062, 0.252]}
   - name: levator_nasi_R
     type: linear
     spread: 1.5

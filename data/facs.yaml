@@ -24,10 +24,10 @@ action_units:
     name: upper lid raiser
     R: {lid_upper_R: -0.27}
     L: {lid_upper_L: -0.27}
-  AU6:
+  AU6:  # the orbital orbicularis, the lids, and the cheek tissue it pushes ahead of it (docs/fidelity.md)
     name: cheek raiser
-    R: {orbicularis_oculi_R: 0.75, lid_lower_R: 0.47, lid_upper_R: 0.1}
-    L: {orbicularis_oculi_L: 0.75, lid_lower_L: 0.47, lid_upper_L: 0.1}
+    R: {orbicularis_oculi_R: 0.75, lid_lower_R: 0.47, lid_upper_R: 0.1, cheek_pads_R: 1.0}
+    L: {orbicularis_oculi_L: 0.75, lid_lower_L: 0.47, lid_upper_L: 0.1, cheek_pads_L: 1.0}
   AU7:
     name: lid tightener
     R: {lid_lower_R: 0.6, lid_upper_R: 0.05, orbicularis_oculi_R: 0.15}

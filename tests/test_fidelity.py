@@ -9,8 +9,9 @@ import pytest
 from benchmarks import ict_fidelity
 from engine.scene.build import load_scene
 
-# AU6 (cheekSquint) is the known miss: the rig has no muscle shape for the cheek pad (docs/fidelity.md).
-KNOWN = {"AU6R": 0.76, "AU6L": 0.76}
+# Floors above the goal, where an AU's margin is the point of a change: AU6 (cheekSquint) was 0.77 before the
+# cheek pads (docs/fidelity.md) and meets the goal by 0.04, which an edit of the pads must not quietly give back.
+FLOORS = {"AU6R": 0.88, "AU6L": 0.88}
 
 
 @pytest.fixture(scope="module")
@@ -23,11 +24,8 @@ def test_every_action_unit_at_intensity_one_matches_its_artist_shape(fields):
     assert len(rows) == len(ict_fidelity.PAIRS)
     for row in rows:
         cos_ok, ratio_ok = ict_fidelity.meets(row)
-        assert ratio_ok, row
-        if row["au"] in KNOWN:
-            assert row["cosine"] >= KNOWN[row["au"]], row
-        else:
-            assert cos_ok, row
+        assert cos_ok and ratio_ok, row
+        assert row["cosine"] >= FLOORS.get(row["au"], ict_fidelity.COSINE_GOAL), row
 
 
 def test_the_seven_expressions_match_the_artist_shapes_driven_by_the_same_recipe(fields):

@@ -27,18 +27,11 @@ HEADS = {
 }
 REQUIRED = ["eye_R_outer", "eye_R_inner", "eye_L_inner", "eye_L_outer", "lip_corner_R", "lip_corner_L", "nose_tip",
             "brow_R_outer", "brow_R_inner", "brow_L_inner", "brow_L_outer"]
-# Landmark error / outer-eye-corner distance, per head: the issue's goal is 0.05 for every required landmark.
-# Measured (docs/rigging.md): ICT (the kit's own 68 artist landmarks) meets it but for the left outer brow end
-# (0.058, turned 10° 0.071: no brow hair, so the brow's height is the template's; its length comes from the
-# skin's depth, 0.037 on the right); Lee Perry-Smith (hand-placed, tests/scenes/lee_perry_smith_landmarks.yaml)
-# but for the right brow's head (0.068: its faint hair fades out); MakeHuman's eyes, nose and lips are within
-# 0.01 of its hand-placed file, its brows 0.07-0.09 off (it has no brow hair: the file places them on the brow
-# ridge by eye, the rig keeps the template's height and medial end).
-LIMITS = {
-    "ict": {**dict.fromkeys(REQUIRED, 0.05), "brow_L_outer": 0.08},
-    "makehuman": {**dict.fromkeys(REQUIRED, 0.05), **dict.fromkeys(REQUIRED[7:], 0.10)},
-    "lee_perry_smith": {**dict.fromkeys(REQUIRED, 0.05), "brow_R_inner": 0.09},
-}
+# Landmark error / outer-eye-corner distance, per head: the issue's goal is 0.05 for every required landmark, and
+# every head meets it (docs/rigging.md; worst: ICT, the kit's own 68 artist landmarks, 0.043, an inner eye corner,
+# turned 10° 0.037; MakeHuman's hand-placed file 0.047, the inner brow ends, placed without brow hair; Lee
+# Perry-Smith's hand-placed file 0.040, the left outer brow end).
+LIMITS = {name: dict.fromkeys(REQUIRED, 0.05) for name in ("ict", "makehuman", "lee_perry_smith")}
 
 
 def mimika(*args: str, cwd: Path) -> subprocess.CompletedProcess:
@@ -81,6 +74,19 @@ def test_each_head_s_features_are_found_on_the_head_itself(rigged):
     for name in ("ict", "makehuman"):
         assert "eye R: corners and lids from the eye opening" in logs[name] and "closed" not in logs[name]
         assert "brows R/L: no brow hair, outer ends where the brow ridge turns back" in logs[name]
+        assert "brows: a mirror-symmetric head, both sides averaged" in logs[name]
+    assert "mirror-symmetric" not in logs["lee_perry_smith"], "the scan's brows are its own hair, not symmetric"
+
+
+@pytest.mark.parametrize("name", ["ict", "makehuman"])
+def test_a_symmetric_head_gets_symmetric_brows(rigged, name):
+    """ICT-FaceKit and MakeHuman are mirror images of themselves about x = 0: their browless brows, placed from
+    both sides at once, are too (the registration alone put ICT's outer ends 0.03 eye distances apart in height)."""
+    found = yaml.safe_load(rigged[name].with_name(f"{name}_landmarks.yaml").read_text())
+    eyes = np.linalg.norm(np.subtract(found["eye_R_outer"], found["eye_L_outer"]))
+    for end in ("inner", "mid", "outer"):
+        right, left = np.asarray(found[f"brow_R_{end}"]), np.asarray(found[f"brow_L_{end}"])
+        assert np.linalg.norm(right - left * [-1.0, 1.0, 1.0]) / eyes < 0.005, (end, right, left)
 
 
 @pytest.mark.parametrize("name", list(HEADS))

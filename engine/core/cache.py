@@ -40,6 +40,11 @@ def key_of(*parts: bytes | str | float | np.ndarray) -> str:
     return digest.hexdigest()[:40]
 
 
+def file_digest(path: Path | str) -> str:
+    """The sha256 of a file's bytes, hex (raises OSError where it cannot be read)."""
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
 def _digest(arrays: dict[str, np.ndarray]) -> np.ndarray:
     return np.frombuffer(bytes.fromhex(key_of(*[a for _, a in sorted(arrays.items())])), np.uint8)
 

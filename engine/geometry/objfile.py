@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-from engine.core.cache import cached, key_of
+from engine.core.cache import cached, file_digest, key_of
 from engine.core.errors import SceneError
 
 
@@ -96,10 +96,10 @@ def read_obj(path: Path, cache: Path | None = None) -> ObjData:
 
 
 @cache
-def _parser_digest() -> bytes | None:
+def _parser_digest() -> str | None:
     """This parser's source: part of every cached parse's key (None, and no cache, where it cannot be read)."""
     try:
-        return hashlib.sha256(Path(__file__).read_bytes()).digest()
+        return file_digest(__file__)
     except OSError:
         return None
 

@@ -20,7 +20,7 @@ from typing import Any
 
 import numpy as np
 
-from engine.core.cache import cache_beside, cached, key_of
+from engine.core.cache import cache_beside, cached, file_digest, key_of
 from engine.core.schema import FileRef, PointRef
 from engine.deform.basis import Basis
 from engine.deform.influence import Influence, Rotation, pack
@@ -74,7 +74,7 @@ def kind_digest(kind: DeformerType) -> str | None:
         if path.is_relative_to(ENGINE):
             continue
         try:
-            parts.append(hashlib.sha256(path.read_bytes()).hexdigest())
+            parts.append(file_digest(path))
         except OSError:
             return None
     return key_of(*parts)
@@ -99,7 +99,7 @@ def _canon(value: Any) -> Any:
         return ("p", _canon(value.xyz), value.landmark, _canon(value.offset))
     if isinstance(value, FileRef):  # by content: an edited weight file is a new key
         try:
-            return ("file", hashlib.sha256(value.path.read_bytes()).hexdigest())
+            return ("file", file_digest(value.path))
         except OSError as exc:
             raise _Uncacheable from exc  # the kernel reports it
     raise _Uncacheable(type(value).__name__)

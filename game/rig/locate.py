@@ -3,7 +3,7 @@ front view is registered onto the new head's (``register``), and every landmark 
 the skin land on the new head's skin, inner points (eye centres, the jaw hinge) keep their depth below it. Eye
 corners, lip corners and brows are then refined on the new head itself: from the eye openings (or a closed eye's
 lid line) and eyeball objects, the lip line, the brow hair of the texture, and where no brow hair shows, the
-brow's outer end from the skin's depth."""
+brow's outer end from the skin's depth; brows are kept within what real brows do, relative to the eyes."""
 
 from __future__ import annotations
 
@@ -39,6 +39,16 @@ HOLE_DEPTH = 1.6  # cm: seen through a hole, the skin is this far behind its rim
 # cm: how far behind the outer eye corner a brow without hair ends (measured: ICT-FaceKit's artist landmarks 0.69,
 # the Lee Perry-Smith scan's brow hair 0.47, the generated head 0.65)
 BROW_TAIL_DEPTH = 0.6
+# Where real brows are, in outer-eye-corner distances, on the Lee Perry-Smith scan's hair, the generated head,
+# ICT-FaceKit's artist landmarks and the mean iBUG-68 face of OpenFace's align_dlib; a brow found without hair,
+# or a head whose hair fades out, is kept a little inside what they all do:
+BROW_HEAD_FLOOR = 0.15  # the head above the inner eye corner (they: 0.16, 0.22, 0.30, 0.20)
+BROW_HEAD_INSIDE = 0.06  # the head medial of the inner eye corner (0.08 and 0.13, 0.067, 0.075, 0.067 and 0.085)
+BROW_TAIL_FLOOR = 0.12  # the tail above the outer eye corner (0.12-0.13, 0.13, 0.20, 0.15-0.16)
+BROW_TAIL_DROP = 0.10  # the tail below the head (0.065-0.068, 0.085, 0.080, 0.014-0.030)
+# cm: RMS depth difference of a brow region from its mirror image below which a head is symmetric (ICT-FaceKit and
+# MakeHuman 0.002 and 0.000, ICT turned 10° and straightened 0.09, the scan of a real face 0.17)
+MIRROR_TOLERANCE = 0.05
 CLOSED_LID_CREASE = 0.03  # cm: a closed eye's lid line is a groove at least this deep (the scan's: 0.1-0.3)
 
 Progress = Callable[[str], None]
@@ -186,9 +196,15 @@ def locate(head: Head, template: Template, scale: float, progress: Progress = la
     hair = refine_brows(head, located, texture, closed) if texture is not None else []
     if hair:
         progress(f"brows {'/'.join(hair)}: ends from the texture")
-    shaped = [side for side in ("R", "L") if side not in hair and brow_tail(head, located, side, skin_view)]
+    bare = [side for side in ("R", "L") if side not in hair]
+    bound_brow_heads(located, skin_view)
+    if bare:
+        floor_brow_heads(located, bare, skin_view)
+    shaped = [side for side in bare if brow_tail(head, located, side, skin_view)]
     if shaped:
         progress(f"brows {'/'.join(shaped)}: no brow hair, outer ends where the brow ridge turns back")
+    if bare == ["R", "L"] and mirror_brows(located, skin_view):
+        progress("brows: a mirror-symmetric head, both sides averaged")
     return located
 
 
@@ -606,6 +622,39 @@ def refine_brows(head: Head, located: Located, texture: Array, closed: list[str]
     return done
 
 
+def brow_eye_distance(located: Located) -> float:
+    return float(np.linalg.norm(located.seen("eye_R_outer")[:2] - located.seen("eye_L_outer")[:2]))
+
+
+def bound_brow_heads(located: Located, skin_view: HeightMap) -> None:
+    """A brow's head found or carried less than ``BROW_HEAD_INSIDE`` medial of the inner eye corner is moved
+    level to that line, on the skin. The last hairs of a brow's head are sparse and barely darken a texture (the
+    scan's right brow: its last 0.6 cm are as light as the skin between the brows, and the darkness found it
+    0.02 eye distances medial of the corner)."""
+    eyes = brow_eye_distance(located)
+    for side, toward_middle in (("R", 1.0), ("L", -1.0)):
+        name = f"brow_{side}_inner"
+        point = located.seen(name)
+        line = located.seen(f"eye_{side}_inner")[0] + toward_middle * BROW_HEAD_INSIDE * eyes
+        if (line - point[0]) * toward_middle > 0.0:
+            z = skin_view.sample(np.array([[line, point[1]]]))[0]
+            located.landmarks[name] = located.placed(np.array([line, point[1], z if np.isfinite(z) else point[2]]))
+
+
+def floor_brow_heads(located: Located, sides: list[str], skin_view: HeightMap) -> None:
+    """A brow head carried from the template that sits lower above the inner eye corner found on the head than
+    any real brow's does (``BROW_HEAD_FLOOR``) is raised to that height, on the skin: where a head's brow ridge
+    is weak the registration can carry the template's brows down toward the orbit."""
+    eyes = brow_eye_distance(located)
+    for side in sides:
+        name = f"brow_{side}_inner"
+        point = located.seen(name)
+        floor = located.seen(f"eye_{side}_inner")[1] + BROW_HEAD_FLOOR * eyes
+        if point[1] < floor:
+            z = skin_view.sample(np.array([[point[0], floor]]))[0]
+            located.landmarks[name] = located.placed(np.array([point[0], floor, z if np.isfinite(z) else point[2]]))
+
+
 def brow_tail(head: Head, located: Located, side: str, skin_view: HeightMap) -> bool:
     """The outer end of a brow the texture does not show (no brow hair, or no texture): followed out along the
     brow (the line from its middle through its end, carried from the template) until the skin lies
@@ -617,7 +666,12 @@ def brow_tail(head: Head, located: Located, side: str, skin_view: HeightMap) -> 
     drawn. But it says where the brow ends: on the heads with brows the tail sits 0.47-0.69 cm (of a
     template-sized head) behind the outer eye corner, at the side of the forehead where the skin turns back
     steeply (1-2 cm of depth per cm across), so a depth there pins the tail to about a millimetre along the brow,
-    whatever the face's width or flatness."""
+    whatever the face's width or flatness.
+
+    The line is kept within what real brows do (``BROW_TAIL_FLOOR``, ``BROW_TAIL_DROP``): where it runs lower,
+    the path goes on level at the lowest height allowed. The registration carries a template brow's line, and
+    on a head whose brow ridge differs from the template's it can tilt down (ICT-FaceKit's tails ended 0.11 and
+    0.14 eye distances below the brows' heads, MakeHuman's 0.05 above the outer eye corners)."""
     marks = located.landmarks
 
     corner = located.seen(f"eye_{side}_outer")
@@ -625,12 +679,38 @@ def brow_tail(head: Head, located: Located, side: str, skin_view: HeightMap) -> 
     along = tail - middle
     if not np.linalg.norm(along) > 0.0:
         return False
+    eyes = brow_eye_distance(located)
+    lowest = max(corner[1] + BROW_TAIL_FLOOR * eyes, located.seen(f"brow_{side}_inner")[1] - BROW_TAIL_DROP * eyes)
     s = np.arange(0.5, 2.0, 0.01)  # up to twice the template's brow half-length, from its middle out
     points = middle + s[:, None] * along
+    points[:, 1] = np.maximum(points[:, 1], lowest)
     depth = skin_view.sample(points)
     behind = np.nonzero(depth <= corner[2] - BROW_TAIL_DEPTH)[0]
     if len(behind) == 0 or not np.isfinite(depth[: behind[0] + 1]).all():
         return False
     point = points[behind[0]]
     marks[f"brow_{side}_outer"] = located.placed(np.array([*point, depth[behind[0]]]))
+    return True
+
+
+def mirror_brows(located: Located, skin_view: HeightMap) -> bool:
+    """On a head whose brow region is its own mirror image about the eyes' midline (within
+    ``MIRROR_TOLERANCE``), each brow point becomes the mean of itself and its mirrored twin: the registration
+    is not symmetric (ICT-FaceKit's outer brow ends were carried 0.13 and 0.30 cm below the artist's), so a
+    symmetric head's brows are placed from both sides at once. Returns whether the head was symmetric."""
+    corners = [located.seen(f"eye_{s}_{e}") for s in ("R", "L") for e in ("inner", "outer")]
+    middle = float(np.mean([c[0] for c in corners]))
+    top = max(c[1] for c in corners)
+    xs, ys = np.meshgrid(np.arange(0.5, 7.0, 0.1), np.arange(top - 1.0, top + 4.0, 0.1))
+    right = skin_view.sample(np.column_stack([middle - xs.ravel(), ys.ravel()]))
+    left = skin_view.sample(np.column_stack([middle + xs.ravel(), ys.ravel()]))
+    both = np.isfinite(right) & np.isfinite(left)
+    if both.mean() < 0.5 or float(np.sqrt(np.mean((right[both] - left[both]) ** 2))) > MIRROR_TOLERANCE:
+        return False
+    for end in ("inner", "mid", "outer"):
+        r, l = located.seen(f"brow_R_{end}"), located.seen(f"brow_L_{end}")
+        mean = 0.5 * (r + np.array([2.0 * middle - l[0], l[1], l[2]]))
+        for name, x in ((f"brow_R_{end}", mean[0]), (f"brow_L_{end}", 2.0 * middle - mean[0])):
+            z = skin_view.sample(np.array([[x, mean[1]]]))[0]
+            located.landmarks[name] = located.placed(np.array([x, mean[1], z if np.isfinite(z) else mean[2]]))
     return True

@@ -41,6 +41,18 @@ SIDED: list[Spec] = [
      "center": at("eye_R_center", -2.06, -0.02, -0.05), "width": 6.8, "height": 21.25, "depth": 5.05,
      "inner": 0.0, "strength": 0.3761, "protrude": 0.3419, "sector": [149.15, 342.73], "sideways": 0.02,
      "profile": "smooth"},
+    # AU6's passive tissue (engine/deform/kinds/pads.py): what the orbital orbicularis pushes ahead of it, which no
+    # muscle shape of the rig has (docs/fidelity.md). Centres and radii by a bounded Nelder-Mead search (centres
+    # within 1.5 cm of the skin, radii <= 7 cm), moves by least squares against ICT's cheekSquint minus AU6's
+    # orbicularis and lids; moves are in the scene frame and, like the radii, scale with the head
+    {"name": "cheek_pads_R", "type": "pads", "spread": 1.0, "pads": [
+        # the nasolabial end of the malar fat pad and the lip corner: drawn up, out and back
+        {"center": at("lip_corner_R", -0.79, 1.13, 1.38), "radius": 3.52, "move": [-0.198, 0.144, -0.297]},
+        # the side of the head around the ear, up to the temple: drawn a little down and back
+        {"center": at("eye_R_center", -3.67, -1.67, -8.43), "radius": 7.01, "move": [0.003, -0.096, -0.025]},
+        # the lower cheek down to the jaw line, carried forward
+        {"center": at("zygomatic_origin_R", -2.02, -5.33, -3.21), "radius": 7.0, "move": [-0.085, -0.062, 0.252]},
+    ]},
     {"name": "levator_nasi_R", "type": "linear", "spread": 1.5, "attachment": at("eye_R_inner", -0.03, 5.77, 3.26),
      "insertion": at("nostril_R", -3.01, 0.65, 1.07), "angle": 29.29, "strength": 0.1572, "slide": True},
     # origin on the infraorbital margin below the eye, insertion in the upper lip lateral to the philtrum
@@ -145,6 +157,8 @@ def mirror(value: Any) -> Any:
             out["sector"] = [180.0 - value["sector"][1], 180.0 - value["sector"][0]]
         if "axis" in value:
             out["axis"] = [value["axis"][0], -value["axis"][1], -value["axis"][2]]
+        if "move" in value:  # a pad's move, in the scene frame
+            out["move"] = [-value["move"][0], *value["move"][1:]]
         return out
     if isinstance(value, list):
         return [mirror(v) for v in value]
@@ -180,7 +194,10 @@ def scaled(spec: Spec, scale: float, groups: dict[str, list[str]], frame: np.nda
     mesh's rows right, up, front; None keeps them), object groups (``LIDS``…) replaced by the head's objects."""
     out: Spec = {}
     for key, value in spec.items():
-        if isinstance(value, dict) and "offset" in value:
+        if key == "pads":  # centres turn with the OBJ's axes; moves are in the scene frame, so they only scale
+            value = [{"center": {"at": p["center"]["at"], "offset": frame_vector(p["center"]["offset"], scale, frame)},
+                      "radius": p["radius"] * scale, "move": frame_vector(p["move"], scale, None)} for p in value]
+        elif isinstance(value, dict) and "offset" in value:
             value = {"at": value["at"], "offset": frame_vector(value["offset"], scale, frame)}
         elif isinstance(value, list) and value and isinstance(value[0], dict):
             value = [{"at": v["at"], "offset": frame_vector(v["offset"], scale, frame)} for v in value]
@@ -229,7 +246,8 @@ def to_yaml(specs: list[Spec]) -> str:
     for spec in specs:
         items = list(spec.items())
         lines.append(f"  - {items[0][0]}: {fmt(items[0][1])}")
-        lines += [f"    {k}: {fmt(v)}" for k, v in items[1:]]
+        for k, v in items[1:]:
+            lines += [f"    {k}:", *(f"      - {fmt(p)}" for p in v)] if k == "pads" else [f"    {k}: {fmt(v)}"]
     return "\n".join(lines) + "\n"
 
 

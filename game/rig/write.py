@@ -94,7 +94,7 @@ def entries(items: list[dict[str, Any]]) -> list[str]:
     for spec in items:
         first = True
         for key, value in spec.items():
-            if key == "corners":
+            if key in ("corners", "pads"):
                 text = "\n" + "\n".join(f"      - {flow(c)}" for c in value)
                 lines.append(f"{'  - ' if first else '    '}{key}:{text}")
             else:
