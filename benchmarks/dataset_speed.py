@@ -2,7 +2,9 @@
 
 (python -m benchmarks.dataset_speed [--count 200] [--size 512x512] [--identities 10] [--ray]). Each case renders a
 fresh folder through the real command with its defaults (2 workers, PNG, masks, 68 landmarks, labels) or the
-options named, timed end to end, start-up included; ``images/s`` is count / wall time. ``--identities`` runs the
+options named, timed end to end, start-up included; ``images/s`` is count / wall time, ``CPU ms/image`` the whole
+command's CPU time (its processes and their threads, ``getrusage`` of the children) per image, which says what idle
+cores would give (2 cores: 2000 / ms images/s) whatever else shares them now. ``--identities`` runs the
 identity case twice on a fresh cache: cold (heads generated) and warm (cached). Then one worker's CPU time per
 stage, measured in-process with ``time.process_time`` (all threads of the process, so llvmpipe's too: it is the
 cost, whatever else shares the cores). Figures: docs/benchmarks.md, "Datasets".
@@ -13,6 +15,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import resource
 import subprocess
 import sys
 import tempfile
@@ -22,12 +25,16 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def run(out: Path, count: int, size: str, extra: list[str]) -> float:
+def run(out: Path, count: int, size: str, extra: list[str]) -> tuple[float, float]:
+    """Wall seconds and CPU seconds (all of the command's processes) of one ``mimika dataset`` run."""
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     start = time.perf_counter()
     subprocess.run([sys.executable, "-m", "game", "dataset", "--out", str(out), "--count", str(count), "--size", size,
                     "--quiet", *extra], check=True, cwd=ROOT, env=env, stdout=subprocess.DEVNULL)
-    return time.perf_counter() - start
+    wall = time.perf_counter() - start
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)  # the pool's workers are reaped by the command
+    return wall, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
 
 
 def stages(size: tuple[int, int], images: int = 30) -> dict[str, float]:
@@ -110,17 +117,18 @@ def main(argv: list[str] | None = None) -> int:
     # Other processes may share the cores: the load average says how much they competed.
     print(f"{args.count} images of {args.size}, {os.cpu_count()} CPUs, load average before "
           f"{' / '.join(f'{x:.1f}' for x in os.getloadavg())}")
-    print("| case | wall (s) | images/s |\n|---|---:|---:|")
+    print("| case | wall (s) | images/s | CPU ms/image |\n|---|---:|---:|---:|")
     with tempfile.TemporaryDirectory() as tmp:
         for i, (label, extra) in enumerate(cases):
-            seconds = run(Path(tmp) / f"ds{i}", args.count, args.size, extra)
-            print(f"| {label} | {seconds:.1f} | {args.count / seconds:.1f} |", flush=True)
+            seconds, cpu = run(Path(tmp) / f"ds{i}", args.count, args.size, extra)
+            print(f"| {label} | {seconds:.1f} | {args.count / seconds:.1f} | {cpu / args.count * 1000:.1f} |",
+                  flush=True)
         if args.identities:
             extra = ["--identities", str(args.identities), "--cache", str(Path(tmp) / "cache")]
             for label in ("cold cache", "warm cache"):
-                seconds = run(Path(tmp) / f"id_{label[:4]}", args.count, args.size, extra)
-                print(f"| --identities {args.identities}, {label} | {seconds:.1f} | {args.count / seconds:.1f} |",
-                      flush=True)
+                seconds, cpu = run(Path(tmp) / f"id_{label[:4]}", args.count, args.size, extra)
+                print(f"| --identities {args.identities}, {label} | {seconds:.1f} | {args.count / seconds:.1f} | "
+                      f"{cpu / args.count * 1000:.1f} |", flush=True)
     print(f"load average after {' / '.join(f'{x:.1f}' for x in os.getloadavg())}")
     width, height = (int(v) for v in args.size.split("x"))
     print("\none worker, CPU ms per image (all its threads):")

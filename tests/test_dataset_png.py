@@ -100,3 +100,26 @@ def test_shading_with_mask_and_backdrop_equals_the_per_pixel_gains():
             expected = np.where((mask > 0)[..., None], head, back)
             assert np.array_equal(shade(pixels, s, mask, behind), expected), (i, None if behind is None else
                                                                               behind.shape)
+
+
+def test_nearest_vertex_equals_a_kd_tree_query():
+    """landmarks68.nearest (numpy, no scipy.spatial import in every dataset process) picks the vertex scipy's
+    KD-tree picks: on the bundled head's 68 targets (the same 68 indices) and on random and near-vertex ones."""
+    from scipy.spatial import cKDTree
+
+    from engine.scene.build import load_scene
+    from game.dataset.headpoints import HeadFrame
+    from game.dataset.landmarks68 import _along, load_curves, nearest
+
+    scene = load_scene(DEFAULT_SCENE)
+    mesh, spec = scene.mesh, scene.spec
+    frame = HeadFrame.of(mesh, spec.landmarks, spec.path.name)
+    objects = spec.select if spec.select is not None else [g.part for g in mesh.groups]
+    points = mesh.rest[mesh.positions_of(objects)]
+    targets = np.vstack([_along(np.array([frame.resolve(p) for p in c.through]), c.count, c.ends)
+                         for c in load_curves()])
+    rng = np.random.default_rng(3)
+    near = points[rng.integers(0, len(points), 300)] + rng.normal(0.0, 1e-3, (300, 3))
+    spread = rng.uniform(points.min(axis=0), points.max(axis=0), (300, 3))
+    for queries in (targets, near, spread):
+        assert np.array_equal(nearest(points, queries), cKDTree(points).query(queries)[1])
