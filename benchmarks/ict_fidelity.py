@@ -255,6 +255,27 @@ the inner frontalis (a bounded Nelder-Mead search with the spread) lift them to 
   0.92; from four on the search puts two pads almost on top of each other with opposite moves (a ring-shaped
   field, moves cancelling), which was not kept. Joy, which fires AU6 at 1.0, went from 0.920 to 0.924 (ratio 1.01
   to 1.06).
+- `AU12` (lip corner puller, 0.918/0.915 before; now 0.928/0.925, ratio 1.15/1.16). The zygomatic moved the
+  corner as far as mouthSmile does but left the midline where it was: at both sides' AU12 the upper lip centre
+  rose 0.20 cm and the lower 0.00, where the artist's smile carries the whole mouth up into a curve (0.35 and
+  0.40 cm, and the chin with it). AU12 now adds `lip_lift_R/L` (kind `pads`, three per side, L the mirror of R,
+  moves scaled with the head): the upper lip beside the midline, held from sliding to the smiling side (r 2 cm),
+  the lower lip and the chin, lifted and drawn back (r 3 cm), and the upper lip's red down to where the lips
+  touch, lifted (r 1.5 cm). Moves by ridge least squares against 1.15 × mouthSmile minus the zygomatic (1.15
+  keeps the corner's reach), with the mouth's 20 landmark vertices weighted 20× (cosine 0.929); the fitted pads
+  lifted the lower lip through the upper one where they touch (0.3 mm) and closed joy's parted lips at the
+  midline from 0.41 cm (the artist's 0.40) to 0.33, so the chin pad and the red's pad were moved down by hand and
+  their lifts raised: the lips' 0.6 mm gap at rest keeps 0.24 mm at AU12, joy's opening is 0.39 cm. The lip
+  centres now rise 0.39 and 0.34 cm (111 % and 85 % of the artist's), the corner (−0.76, 1.01, −0.77) against
+  (−0.71, 1.05, −0.91), as before; the auto-rigged ICT gets 0.924/0.922 (ratio 1.24/1.23).
+- `AU26` (jaw drop, 0.966 before; now 0.971, ratio 0.92). The lip corners dropped 0.63 times as far as the lower
+  lip (2.10 against 3.31 cm), the artist's 0.37 times (1.31 against 3.51): the modiolus holds the corner between
+  the lips, so jawOpen opens an oval and dips the upper lip beside the corners (0.7–0.8 cm). `lips_part`'s `soft`
+  (the width of the change from the lower lip's turn to the upper lip's none at the corners) went from 0.2 to 0.8
+  mouth half-widths: the corners now drop 0.48 times the lower lip (1.60 cm; AU27 0.49 times), the upper lip
+  beside them dips, and the lower lip centre drops as before. A corner-holding pad (a ball lifting the corner up
+  and in) was tried first and gave 0.970, but a ball lifts both lips alike, so the upper lip's corners rose into
+  horns instead of dipping.
 
 ## Expression recipes and AU24
 
@@ -280,7 +301,9 @@ and is compared with mouthPress as the nearest motion.
   hinge with the weight the jaw's plane weight leaves out where the lips touch, found by distance along the
   surface from a point on each lip, and moves the lower teeth, gums and tongue rigidly (a plane through the hinge
   cannot split ICT's teeth: the upper incisors reach below the lower ones' tips). `AU25` fires it alone (0.12),
-  `AU26` fires jaw and lips_part at 0.6 and `AU27` at 1.0 (the jaw turns 36° at 1.0; jawOpen is ≈ 22°).
+  `AU26` fires jaw and lips_part at 0.6 and `AU27` at 1.0 (the jaw turns 36° at 1.0; jawOpen is ≈ 22°). The
+  change from one lip to the other is wide at the corners (`soft` 0.8), so the corners drop about half as far
+  as the lower lip (AU26 above).
 - The ICT eyeballs do not move in `eyeLook*`, so gaze (AU61–64) has no counterpart here.
 
 ## Where the placement is anatomy and where it is only a direction field

@@ -259,6 +259,20 @@ muscles:
     strength: 0.19
     falloff_end: 13
     edge: smooth
+  - name: lip_lift_R
+    type: pads
+    spread: 1
+    pads:
+      - {center: {at: upper_lip_center, offset: [-0.4, -0.42, -0.24]}, radius: 2, move: [0.385, -0.015, 0.017]}
+      - {center: {at: lower_lip_center, offset: [-0.4, -1.6, -0.3]}, radius: 3, move: [0.045, 0.45, -0.131]}
+      - {center: {at: upper_lip_center, offset: [-0.3, -0.45, 0]}, radius: 1.5, move: [-0.163, 0.3, -0.135]}
+  - name: lip_lift_L
+    type: pads
+    spread: 1
+    pads:
+      - {center: {at: upper_lip_center, offset: [0.4, -0.42, -0.24]}, radius: 2, move: [-0.385, -0.015, 0.017]}
+      - {center: {at: lower_lip_center, offset: [0.4, -1.6, -0.3]}, radius: 3, move: [-0.045, 0.45, -0.131]}
+      - {center: {at: upper_lip_center, offset: [0.3, -0.45, 0]}, radius: 1.5, move: [0.163, 0.3, -0.135]}
   - name: buccinator_R
     type: linear
     spread: 0.5
@@ -438,6 +452,7 @@ muscles:
     upper: upper_lip_center
     lower: lower_lip_center
     corner: {at: lip_corner_R, offset: [0.003, -0.0976, -0.012]}
+    soft: 0.8  # the corners held between the lips as the jaw drops (game/rig/standard.py)
   - name: gaze_yaw_R
     type: gaze
     objects: [eye_R]

@@ -47,8 +47,9 @@ action_units:
     L: {zygomatic_minor_L: 1.0}
   AU12:
     name: lip corner puller
-    R: {zygomatic_major_R: 1.0}
-    L: {zygomatic_major_L: 1.0}
+    # the zygomatic lifts the corner, lip_lift the lips and chin with it (ICT's mouthSmile curves the whole mouth)
+    R: {zygomatic_major_R: 1.0, lip_lift_R: 1.0}
+    L: {zygomatic_major_L: 1.0, lip_lift_L: 1.0}
   AU14:
     name: dimpler
     R: {buccinator_R: 1.0}
@@ -138,9 +139,10 @@ action_units:
 # Presets: thesis table 1.2 for the first five, tuned against its chapter 1.2.1 descriptions, disgust and contempt
 # from the same chapter (asymmetric raised upper lip; one-sided smile); re-tuned side by side with ICT-FaceKit's
 # artist ARKit shapes driven by the same recipe (python -m benchmarks.arkit_sheet) and on the default, MakeHuman and
-# auto-rigged heads. Muscles clamp at 1, so AU4 1.4 raises only the procerus past AU4 1.0. Our AU25/AU26 drop the
-# lip corners more than ARKit's jawOpen does: surprise narrows the open mouth with a little AU18, and joy parts the
-# lips with AU25 and AU10 (no AU26), which kept the lower lip from sagging into a grimace.
+# auto-rigged heads. Muscles clamp at 1, so AU4 1.4 raises only the procerus past AU4 1.0. Our AU25/AU26 dropped the
+# lip corners more than ARKit's jawOpen does (lips_part's soft corners now hold them, docs/fidelity.md): surprise
+# narrows the open mouth with a little AU18, and joy parts the lips with AU25 and AU10 (no AU26), which kept the
+# lower lip from sagging into a grimace.
 expressions:
   surprise: {AU1: 1.0, AU2: 1.0, AU5: 1.0, AU26: 0.6, AU25: 0.2, AU18: 0.3}
   fear: {AU1: 1.0, AU2: 0.5, AU4: 0.3, AU5: 1.0, AU20: 1.0, AU25: 0.6, AU26: 0.15, AU15: 0.2}

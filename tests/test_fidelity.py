@@ -10,8 +10,9 @@ from benchmarks import ict_fidelity
 from engine.scene.build import load_scene
 
 # Floors above the goal, where an AU's margin is the point of a change: AU6 (cheekSquint) was 0.77 before the
-# cheek pads (docs/fidelity.md) and meets the goal by 0.04, which an edit of the pads must not quietly give back.
-FLOORS = {"AU6R": 0.88, "AU6L": 0.88}
+# cheek pads (docs/fidelity.md) and meets the goal by 0.04, which an edit of the pads must not quietly give back;
+# AU12 went from 0.92 to 0.93 with lip_lift and AU26 from 0.966 to 0.971 with the corners held (lips_part soft).
+FLOORS = {"AU6R": 0.88, "AU6L": 0.88, "AU12R": 0.925, "AU12L": 0.922, "AU26": 0.968}
 
 
 @pytest.fixture(scope="module")

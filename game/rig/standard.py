@@ -68,6 +68,23 @@ SIDED: list[Spec] = [
     {"name": "zygomatic_major_R", "type": "linear",
      "attachment": at("zygomatic_origin_R", -1.86, 2.19, -3.25),
      "insertion": at("lip_corner_R", -0.71, 0.49, -1.39), "angle": 26.1, "strength": 0.2078},
+    # AU12's lips (engine/deform/kinds/pads.py): the zygomatic lifts the corner, but ICT's mouthSmile carries the
+    # whole mouth up into a curve (both lip centres and the chin ~0.2 cm per side) and keeps the midline from being
+    # dragged to the smiling side. Centres and radii placed by hand after a greedy search (lip midline, chin), moves
+    # by ridge least squares against 1.15 x mouthSmile minus the zygomatic (1.15: the corner keeps moving as far
+    # as the artist's, see the zygomatic's comment) with the mouth's 20 landmarks weighted 20x. The fit's lower
+    # pads lifted the lower lip through the upper one where they touch (0.3 mm) and closed joy's parted lips
+    # (0.41 cm at the midline, the artist's 0.40, to 0.33), so the chin pad was moved down and the red's pad down
+    # to the contact by hand, lifts raised to keep the lip centres: ICT's 0.6 mm gap stays 0.24 mm, joy's 0.39 cm.
+    # Not calibrated (no REACH_CM entry), as the cheek pads: their moves scale with the head
+    {"name": "lip_lift_R", "type": "pads", "spread": 1.0, "pads": [
+        # the upper lip beside the midline: held from sliding to the smiling side
+        {"center": at("upper_lip_center", -0.4, -0.42, -0.24), "radius": 2.0, "move": [0.385, -0.015, 0.017]},
+        # the lower lip and the chin below it: lifted and drawn back
+        {"center": at("lower_lip_center", -0.4, -1.6, -0.3), "radius": 3.0, "move": [0.045, 0.45, -0.131]},
+        # the upper lip's red down to where the lips touch: lifted and drawn back
+        {"center": at("upper_lip_center", -0.3, -0.45, 0.0), "radius": 1.5, "move": [-0.163, 0.3, -0.135]},
+    ]},
     {"name": "buccinator_R", "type": "linear", "spread": 0.5,
      "attachment": at("lip_corner_R", -0.81, 2.04, -3.48),
      "insertion": at("lip_corner_R", -0.04, -0.62, -0.18), "angle": 24.97, "strength": 0.233},
@@ -109,10 +126,15 @@ MIDLINE: list[Spec] = [
      "blend": [-1.0, 12.0], "fade": [30.0, 70.0]},
     # the lower lip's share of the jaw turn that the jaw's plane weight leaves out where the lips touch, and the
     # lower teeth, gums and tongue (engine/face/kinds/lip_part.py: told apart from the upper ones along the
-    # surface and by piece, which a plane cannot do); AU25 fires it alone (lips part), AU26/27 with the jaw
+    # surface and by piece, which a plane cannot do); AU25 fires it alone (lips part), AU26/27 with the jaw.
+    # soft 0.8: the modiolus holds the corner between the lips, so the change from the lower lip's turn to the
+    # upper lip's none is wide there (±2 cm of walk difference on ICT): the corners drop 0.48x as far as the lower
+    # lip (ICT's jawOpen 0.37x; with 0.2 it was 0.63x) and the upper lip beside them dips (jawOpen: 0.7-0.8 cm), an
+    # oval opening instead of a box (a corner-holding pad was tried: a ball lifts both lips, so the upper corners
+    # rose into horns)
     {"name": "lips_part", "type": "lip_part", "pivot": "jaw_hinge", "mouth": "mouth_center", "angle": 36,
      "blend": [-1.0, 12.0], "fade": [30.0, 70.0], "upper": "upper_lip_center", "lower": "lower_lip_center",
-     "corner": "lip_corner_R", "soft": 0.2, "reach": 1.6, "rigid": "JAW_RIGID", "split": 6.5},
+     "corner": "lip_corner_R", "soft": 0.8, "reach": 1.6, "rigid": "JAW_RIGID", "split": 6.5},
 ]
 
 GAZE: list[Spec] = [

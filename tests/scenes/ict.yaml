@@ -244,6 +244,20 @@ muscles:
     insertion: {at: lip_corner_L, offset: [0.71, 0.49, -1.39]}
     angle: 26.1
     strength: 0.2078
+  - name: lip_lift_R
+    type: pads
+    spread: 1
+    pads:
+      - {center: {at: upper_lip_center, offset: [-0.4, -0.42, -0.24]}, radius: 2, move: [0.385, -0.015, 0.017]}
+      - {center: {at: lower_lip_center, offset: [-0.4, -1.6, -0.3]}, radius: 3, move: [0.045, 0.45, -0.131]}
+      - {center: {at: upper_lip_center, offset: [-0.3, -0.45, 0]}, radius: 1.5, move: [-0.163, 0.3, -0.135]}
+  - name: lip_lift_L
+    type: pads
+    spread: 1
+    pads:
+      - {center: {at: upper_lip_center, offset: [0.4, -0.42, -0.24]}, radius: 2, move: [-0.385, -0.015, 0.017]}
+      - {center: {at: lower_lip_center, offset: [0.4, -1.6, -0.3]}, radius: 3, move: [-0.045, 0.45, -0.131]}
+      - {center: {at: upper_lip_center, offset: [0.3, -0.45, 0]}, radius: 1.5, move: [0.163, 0.3, -0.135]}
   - name: buccinator_R
     type: linear
     spread: 0.5
@@ -420,7 +434,7 @@ muscles:
     upper: upper_lip_center
     lower: lower_lip_center
     corner: lip_corner_R
-    soft: 0.2
+    soft: 0.8
     reach: 1.6
     rigid: [M_Teeth, M_GumsTongue]
     split: 6.5
