@@ -72,9 +72,9 @@ zones:
 # --jaw-rigid mouth --alias jaw_hinge=jaw_pivot_R),
 # tuned on ICT-FaceKit and placed by this head's landmarks, then hand-tuned for this head as
 # tests/scenes/makehuman.yaml was: corrugator attached on the bone below the glabella with procerus stronger;
-# levator_nasi ends (falloff_end) short of the nostril rim and levator_labii weaker, so the nostrils do not open
-# into holes; zygomatic_major with a longer falloff; 'edge: smooth' on the lower-face linear muscles so their
-# cones leave no shading seam; less lower-lid overshoot; jaw blend [-0.7, 3].
+# zygomatic_major with a longer falloff; 'edge: smooth' on the lower-face linear muscles so their cones leave no
+# shading seam; less lower-lid overshoot; jaw blend [-0.7, 3]. The nose wrinkler and upper-lip raiser are the
+# standard rig's as `mimika rig` calibrates them for this head (see their comment below).
 # 'spread' (cm) as in the standard rig carries each pull along the skin past the cone's edge, so the forehead
 # and glabella fold smoothly in surprise and anger; strengths raised so each muscle's reach stays as it was.
 action_units: facs.yaml
@@ -181,50 +181,45 @@ muscles:
       - {center: {at: lip_corner_L, offset: [0.79, 1.13, 1.38]}, radius: 3.52, move: [0.198, 0.144, -0.297]}
       - {center: {at: eye_L_center, offset: [3.67, -1.67, -8.43]}, radius: 7.01, move: [-0.003, -0.096, -0.025]}
       - {center: {at: zygomatic_origin_L, offset: [2.02, -5.33, -3.21]}, radius: 7, move: [0.085, -0.062, 0.252]}
+  # nose wrinkler and upper-lip raiser as `mimika rig` places them on this head (game/rig/standard.py,
+  # calibrated): the hand-placed pair moved the nose and upper lip in another direction than ICT's artist
+  # shapes (AU9 cosine 0.29, AU10 0.26x as far at the landmarks; python -m benchmarks.landmark_motion)
   - name: levator_nasi_R
     type: linear
-    spread: 1.5
-    attachment: {at: eye_R_inner, offset: [0.3, 0.5, -0.2]}
-    insertion: {at: nostril_R, offset: [0.6924, 0.3126, 0.2145]}
-    angle: 35
-    strength: 0.2919
+    spread: 1.5036
+    attachment: {at: eye_R_inner, offset: [-0.0301, 5.7838, 3.2678]}
+    insertion: {at: nostril_R, offset: [-3.0172, 0.6516, 1.0726]}
+    angle: 29.29
+    strength: 0.1367
     slide: true
-    falloff_start: 4
-    falloff_end: 5.2
-    edge: smooth
   - name: levator_nasi_L
     type: linear
-    spread: 1.5
-    attachment: {at: eye_L_inner, offset: [-0.3, 0.5, -0.2]}
-    insertion: {at: nostril_L, offset: [-0.6924, 0.3126, 0.2145]}
-    angle: 35
-    strength: 0.2919
+    spread: 1.5036
+    attachment: {at: eye_L_inner, offset: [0.0301, 5.7838, 3.2678]}
+    insertion: {at: nostril_L, offset: [3.0172, 0.6516, 1.0726]}
+    angle: 29.29
+    strength: 0.1351
     slide: true
-    falloff_start: 4
-    falloff_end: 5.2
-    edge: smooth
   - name: levator_labii_R
     type: linear
-    spread: 1
-    attachment: {at: eye_R_center, offset: [0, -1.1, 1.3]}
-    insertion: {at: upper_lip_center, offset: [-2.01, 0.37, -0.77]}
+    spread: 1.0024
+    attachment: {at: eye_R_center, offset: [0, -1.1026, 1.3031]}
+    insertion: {at: upper_lip_center, offset: [-2.0148, 0.3709, -0.7718]}
     angle: 24.5
-    falloff_start: 4.6
-    falloff_end: 6.2
-    strength: 0.1175
+    falloff_start: 4.8817
+    falloff_end: 6.7762
+    strength: 0.1683
     slide: true
-    edge: smooth
   - name: levator_labii_L
     type: linear
-    spread: 1
-    attachment: {at: eye_L_center, offset: [-0, -1.1, 1.3]}
-    insertion: {at: upper_lip_center, offset: [2.01, 0.37, -0.77]}
+    spread: 1.0024
+    attachment: {at: eye_L_center, offset: [0, -1.1026, 1.3031]}
+    insertion: {at: upper_lip_center, offset: [2.0148, 0.3709, -0.7718]}
     angle: 24.5
-    falloff_start: 4.6
-    falloff_end: 6.2
-    strength: 0.1175
+    falloff_start: 4.8817
+    falloff_end: 6.7762
+    strength: 0.1738
     slide: true
-    edge: smooth
   - name: zygomatic_minor_R
     type: linear
     spread: 1
