@@ -17,6 +17,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from benchmarks.harness import rig_head
 from benchmarks.ict_fidelity import arkit_weights
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -40,6 +41,19 @@ def arkit_obj(weights: dict[str, float], deltas, path: Path) -> None:
     path.write_text("\n".join(lines) + "\n")
 
 
+def arkit_scene(weights: dict[str, float], deltas, folder: Path, name: str) -> Path:
+    """A scene: the hand-tuned ICT scene on the neutral OBJ moved by ``weights`` of the ARKit shapes (written into
+    ``folder`` as NAME.obj and NAME.yaml; no muscle fires unless asked, so it renders the artist's face)."""
+    obj = folder / f"{name}.obj"
+    arkit_obj(weights, deltas, obj)
+    text = SCENE.read_text().replace("../../../shared/data/ict_facekit/generic_neutral_mesh.obj", str(obj))
+    for beside in ("ict_landmarks.yaml", "ict_eye.png"):  # files the scene names beside itself
+        text = text.replace(beside, str(SCENE.parent / beside))
+    scene = folder / f"{name}.yaml"
+    scene.write_text(text.replace("../../data/", f"{ROOT / 'data'}/"))
+    return scene
+
+
 def render(scene: Path, out: Path, *extra: str) -> None:
     subprocess.run([sys.executable, "-m", "game", "render", str(scene), "--out", str(out), "--size", f"{SIZE}x{SIZE}",
                     "--no-plugins", "--mode", "clay", *extra], check=True, capture_output=True)
@@ -53,19 +67,10 @@ def main(argv: list[str] | None = None) -> int:
     deltas = np.load(ICT / "ict_expression_deltas_f16.npz")
     with tempfile.TemporaryDirectory() as tmp:
         tmp_path = Path(tmp)
-        auto = tmp_path / "auto.yaml"
-        subprocess.run([sys.executable, "-m", "game", "rig", str(ICT / "generic_neutral_mesh.obj"), "--out", str(auto),
-                        "--quiet"], check=True, capture_output=True)
-        hand_text = SCENE.read_text().replace("../../../shared/data/ict_facekit/generic_neutral_mesh.obj", "FACE.obj")
+        auto = rig_head(ICT / "generic_neutral_mesh.obj", tmp_path / "auto.yaml")
         cells: dict[tuple[int, int], Path] = {}
         for c, face in enumerate(FACES):
-            obj = tmp_path / f"arkit_{face}.obj"
-            arkit_obj(arkit_weights(facs[face]), deltas, obj)
-            scene = tmp_path / f"arkit_{face}.yaml"
-            text = hand_text.replace("FACE.obj", str(obj))
-            for beside in ("ict_landmarks.yaml", "ict_eye.png"):  # files the scene names beside itself
-                text = text.replace(beside, str(SCENE.parent / beside))
-            scene.write_text(text.replace("../../data/", f"{ROOT / 'data'}/"))
+            scene = arkit_scene(arkit_weights(facs[face]), deltas, tmp_path, f"arkit_{face}")
             cells[(0, c)] = tmp_path / f"a_{face}.png"
             render(scene, cells[(0, c)])
             cells[(1, c)] = tmp_path / f"h_{face}.png"

@@ -27,7 +27,8 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from benchmarks.arkit_sheet import ICT, SCENE, arkit_obj
+from benchmarks.arkit_sheet import ICT, SCENE, arkit_scene
+from benchmarks.harness import rig_head
 from benchmarks.ict_fidelity import arkit_weights
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -115,23 +116,8 @@ def arkit_scenes(folder: Path) -> dict[str, Path]:
     """A scene per preset whose OBJ is ICT's neutral moved by its ARKit shapes (no muscle fires: the face is baked)."""
     facs = yaml.safe_load((ROOT / "data" / "facs.yaml").read_text())["expressions"]
     deltas = np.load(ICT / "ict_expression_deltas_f16.npz")
-    hand = SCENE.read_text().replace("../../../shared/data/ict_facekit/generic_neutral_mesh.obj", "FACE.obj")
-    scenes = {}
-    for face in FACES:
-        obj = folder / f"arkit_{face}.obj"
-        arkit_obj(arkit_weights(facs[face]) if face != "neutral" else {}, deltas, obj)
-        text = hand.replace("FACE.obj", str(obj))
-        for beside in ("ict_landmarks.yaml", "ict_eye.png"):
-            text = text.replace(beside, str(SCENE.parent / beside))
-        scenes[face] = folder / f"arkit_{face}.yaml"
-        scenes[face].write_text(text.replace("../../data/", f"{ROOT / 'data'}/"))
-    return scenes
-
-
-def rig(obj: Path, out: Path) -> Path:
-    subprocess.run([sys.executable, "-m", "game", "rig", str(obj), "--out", str(out), "--quiet"], check=True,
-                   capture_output=True, cwd=ROOT)
-    return out
+    return {face: arkit_scene(arkit_weights(facs[face]) if face != "neutral" else {}, deltas, folder, f"arkit_{face}")
+            for face in FACES}
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -152,10 +138,11 @@ def main(argv: list[str] | None = None) -> int:
         heads: dict[str, tuple[Callable[[], dict[str, Path]], str]] = {
             ARKIT: (lambda: arkit_scenes(folder), "clay"),
             "ICT hand rig": (lambda: same(SCENE), "clay"),
-            "ICT auto rig": (lambda: same(rig(ICT / "generic_neutral_mesh.obj", folder / "ict_auto.yaml")), "clay"),
+            "ICT auto rig": (lambda: same(rig_head(ICT / "generic_neutral_mesh.obj", folder / "ict_auto.yaml")),
+                             "clay"),
             "default head": (lambda: same(ROOT / "data" / "default.yaml"), "textured"),
             "MakeHuman": (lambda: same(ROOT / "tests" / "scenes" / "makehuman.yaml"), "textured"),
-            "Lee Perry-Smith auto rig": (lambda: same(rig(SHARED / "lee_perry_smith" / "LeePerrySmith.obj",
+            "Lee Perry-Smith auto rig": (lambda: same(rig_head(SHARED / "lee_perry_smith" / "LeePerrySmith.obj",
                                                           folder / "lps_auto.yaml")), "textured"),
         }
         if args.heads:

@@ -5,10 +5,13 @@ from __future__ import annotations
 import os
 import platform
 import statistics
+import subprocess
+import sys
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from importlib import metadata
+from pathlib import Path
 
 
 @dataclass
@@ -158,3 +161,11 @@ def machine_table(gl_renderer: str, gl_version: str, extra: dict[str, str]) -> T
 def ratio(a: float, b: float) -> str:
     """'b / a' as a readable factor ('12.3×'), guarding a zero denominator."""
     return f"{b / a:.1f}×" if a > 0 else "∞"
+
+
+def rig_head(obj: Path, out: Path) -> Path:
+    """``mimika rig OBJ --out OUT`` in a fresh process, as a user runs it, from this checkout; returns OUT."""
+    root = Path(__file__).resolve().parents[1]
+    subprocess.run([sys.executable, "-m", "game", "rig", str(obj), "--out", str(out), "--quiet"], check=True,
+                   env={**os.environ, "PYTHONPATH": str(root)}, capture_output=True, text=True)
+    return out

@@ -21,6 +21,7 @@ from scipy.optimize import minimize_scalar
 
 from engine.deform.evaluate import evaluate
 from engine.deform.influence import pack
+from engine.export.scene_gltf import contractions_for
 from engine.geometry.mesh import face_normal_sums
 from engine.scene.build import Scene, load_scene
 
@@ -105,21 +106,20 @@ class Fields:
     """Displacement fields of a built scene over its drawn positions, for any FACS terms."""
 
     def __init__(self, scene: Scene):
-        mesh, spec = scene.mesh, scene.spec
+        mesh = scene.mesh
         self.scene = scene
         self.influence = pack(scene.bases, mesh.rest, mesh.triangles, face_normal_sums(mesh.rest, mesh.triangles))
-        self.slots = {d.name: i for i, d in enumerate(spec.deformers)}
-        self.ranges = np.array([d.range for d in spec.deformers])
         self.drawn = np.unique(mesh.triangles)
 
+    def displacement(self, terms: dict[str, float], scale: float = 1.0) -> np.ndarray:
+        """Every position's displacement (OBJ axes) for FACS terms at ``scale``, clamped as the editor clamps."""
+        spec, mesh = self.scene.spec, self.scene.mesh
+        values = {name: scale * w for name, w in spec.facs.resolve(terms).items()}
+        pos, _ = evaluate(mesh.rest, mesh.normals, self.influence, contractions_for(spec, values))
+        return pos - mesh.rest
+
     def __call__(self, terms: dict[str, float], scale: float = 1.0) -> np.ndarray:
-        mesh = self.scene.mesh
-        c = np.zeros(len(self.slots))
-        for name, w in self.scene.spec.facs.resolve(terms).items():
-            c[self.slots[name]] += scale * w
-        c = np.clip(c, self.ranges[:, 0], self.ranges[:, 1])
-        pos, _ = evaluate(mesh.rest, mesh.normals, self.influence, c)
-        return (pos - mesh.rest)[self.drawn]
+        return self.displacement(terms, scale)[self.drawn]
 
 
 def load_deltas(drawn: np.ndarray, path: Path = DELTAS) -> dict[str, np.ndarray]:

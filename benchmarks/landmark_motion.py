@@ -11,17 +11,15 @@ docs/fidelity.md: cosine ≥ 0.85, ratio within [0.8, 1.25].
 
 from __future__ import annotations
 
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
 
 import numpy as np
 
-from benchmarks.ict_fidelity import COSINE_GOAL, DELTAS, PAIRS, RATIO_GOAL, cosine
-from engine.deform.evaluate import evaluate
-from engine.deform.influence import pack
-from engine.geometry.mesh import face_normal_sums
+from benchmarks.harness import rig_head
+from benchmarks.ict_fidelity import COSINE_GOAL, DELTAS, PAIRS, RATIO_GOAL, Fields, cosine
+from engine.geometry.mesh import nearest
 from engine.scene.build import load_scene
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -38,34 +36,21 @@ def eye_distance(points: dict[str, np.ndarray]) -> float:
     return float(np.linalg.norm(points["eye_R_outer"] - points["eye_L_outer"]))
 
 
-def nearest(rest: np.ndarray, candidates: np.ndarray, point: np.ndarray) -> int:
-    return int(candidates[np.argmin(np.linalg.norm(rest[candidates] - point, axis=1))])
-
-
 class Head:
     """A scene's AU displacements at its landmarks, in its scene frame, per outer-eye-corner distance."""
 
     def __init__(self, path: Path):
-        self.scene = scene = load_scene(path)
-        mesh = scene.mesh
-        self.influence = pack(scene.bases, mesh.rest, mesh.triangles, face_normal_sums(mesh.rest, mesh.triangles))
-        self.slots = {d.name: i for i, d in enumerate(scene.spec.deformers)}
-        self.ranges = np.array([d.range for d in scene.spec.deformers])
-        marks = {k: np.asarray(v, dtype=np.float64) for k, v in scene.spec.landmarks.items() if isinstance(v, tuple)}
+        self.fields = Fields(load_scene(path))
+        spec, mesh = self.fields.scene.spec, self.fields.scene.mesh
+        marks = {k: np.asarray(v, dtype=np.float64) for k, v in spec.landmarks.items() if isinstance(v, tuple)}
         self.eye = eye_distance(marks)
-        parts = scene.spec.select if scene.spec.select is not None else list(mesh.part_positions)
-        skin = np.unique(np.concatenate([mesh.part_positions[p] for p in parts]))
+        skin = mesh.positions_of(spec.select if spec.select is not None else list(mesh.part_positions))
         self.names = [n for n in POINTS if n in marks]
-        self.rows = np.array([nearest(mesh.rest, skin, marks[n]) for n in self.names])
+        self.rows = skin[nearest(mesh.rest[skin], np.array([marks[n] for n in self.names]))]
 
     def __call__(self, terms: dict[str, float]) -> np.ndarray:
-        mesh = self.scene.mesh
-        c = np.zeros(len(self.slots))
-        for name, w in self.scene.spec.facs.resolve(terms).items():
-            c[self.slots[name]] += w
-        c = np.clip(c, self.ranges[:, 0], self.ranges[:, 1])
-        pos, _ = evaluate(mesh.rest, mesh.normals, self.influence, c)
-        return (pos - mesh.rest)[self.rows] @ mesh.frame.T / self.eye  # OBJ axes -> scene frame
+        frame = self.fields.scene.mesh.frame
+        return self.fields.displacement(terms)[self.rows] @ frame.T / self.eye  # OBJ axes -> scene frame
 
 
 class Artist:
@@ -81,22 +66,16 @@ class Artist:
         return self.deltas[shape].astype(np.float64)[[self.rows[n] for n in names]] / self.eye
 
 
-def rig(obj: Path, out: Path) -> Path:
-    subprocess.run([sys.executable, "-m", "game", "rig", str(obj), "--out", str(out), "--quiet"], check=True,
-                   capture_output=True, cwd=ROOT)
-    return out
-
-
 def main(argv: list[str] | None = None) -> int:
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
         scenes = {
             "ICT hand": SCENES / "ict.yaml",
-            "ICT auto": rig(ICT_OBJ, folder / "ict.yaml"),
+            "ICT auto": rig_head(ICT_OBJ, folder / "ict.yaml"),
             "default head": ROOT / "data" / "default.yaml",
             "MakeHuman hand": SCENES / "makehuman.yaml",
-            "MakeHuman auto": rig(SHARED / "makehuman_head" / "makehuman_head.obj", folder / "makehuman.yaml"),
-            "Lee Perry-Smith auto": rig(SHARED / "lee_perry_smith" / "LeePerrySmith.obj", folder / "lps.yaml"),
+            "MakeHuman auto": rig_head(SHARED / "makehuman_head" / "makehuman_head.obj", folder / "makehuman.yaml"),
+            "Lee Perry-Smith auto": rig_head(SHARED / "lee_perry_smith" / "LeePerrySmith.obj", folder / "lps.yaml"),
         }
         heads = {name: Head(path) for name, path in scenes.items()}
         artist = Artist(heads["ICT hand"])

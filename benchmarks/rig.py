@@ -10,15 +10,14 @@ magnitude ratio; goals ≥ 0.85 and 0.8–1.25), beside the hand-tuned tests/sce
 from __future__ import annotations
 
 import argparse
-import os
-import subprocess
-import sys
 import tempfile
 import time
 from pathlib import Path
 
 import numpy as np
 import yaml
+
+from benchmarks.harness import rig_head
 
 ROOT = Path(__file__).resolve().parents[1]
 SHARED = ROOT.parent / "shared" / "data"
@@ -35,10 +34,8 @@ GOAL = 0.05
 
 
 def rig(obj: Path, out: Path) -> float:
-    env = {**os.environ, "PYTHONPATH": str(ROOT)}
     start = time.perf_counter()
-    subprocess.run([sys.executable, "-m", "game", "rig", str(obj), "--out", str(out), "--quiet"], check=True,
-                   env=env, capture_output=True, text=True)
+    rig_head(obj, out)
     return time.perf_counter() - start
 
 

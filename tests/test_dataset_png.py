@@ -103,13 +103,14 @@ def test_shading_with_mask_and_backdrop_equals_the_per_pixel_gains():
 
 
 def test_nearest_vertex_equals_a_kd_tree_query():
-    """landmarks68.nearest (numpy, no scipy.spatial import in every dataset process) picks the vertex scipy's
+    """engine.geometry.mesh.nearest (numpy, no scipy.spatial import in every dataset process) picks the vertex scipy's
     KD-tree picks: on the bundled head's 68 targets (the same 68 indices) and on random and near-vertex ones."""
     from scipy.spatial import cKDTree
 
+    from engine.geometry.mesh import nearest
     from engine.scene.build import load_scene
     from game.dataset.headpoints import HeadFrame
-    from game.dataset.landmarks68 import _along, load_curves, nearest
+    from game.dataset.landmarks68 import _along, load_curves
 
     scene = load_scene(DEFAULT_SCENE)
     mesh, spec = scene.mesh, scene.spec

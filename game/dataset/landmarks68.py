@@ -15,7 +15,7 @@ import numpy as np
 from engine.core.errors import SceneError
 from engine.core.schema import Ctx, Field, check_mapping
 from engine.core.yamlio import LineList, load_yaml
-from engine.geometry.mesh import MeshData
+from engine.geometry.mesh import MeshData, nearest
 from game.dataset.headpoints import HeadFrame, HeadPoint, parse_point
 
 DEFAULT_LANDMARKS = Path(__file__).resolve().parents[2] / "data" / "ibug68.yaml"
@@ -77,16 +77,3 @@ def locate(curves: list[Curve], mesh: MeshData, frame: HeadFrame, objects: list[
     targets = np.vstack([_along(np.array([frame.resolve(p) for p in c.through]), c.count, c.ends) for c in curves])
     candidates = mesh.positions_of(objects)
     return candidates[nearest(mesh.rest[candidates], targets)]
-
-
-def nearest(points: np.ndarray, targets: np.ndarray) -> np.ndarray:
-    """(K,) index of the point (N, 3) nearest each target (K, 3), by exact squared distance, first on a tie.
-    One target at a time: 68 targets among 22k points take ~17 ms, where scipy's KD-tree cost every dataset
-    process (the main one and each worker) ~0.2-0.3 s of imports (scipy.spatial)."""
-    points = np.asarray(points, dtype=np.float64)
-    out = np.empty(len(targets), dtype=np.intp)
-    for k, target in enumerate(np.asarray(targets, dtype=np.float64)):
-        d = points - target
-        out[k] = int(np.argmin(np.einsum("ij,ij->i", d, d)))
-    return out
-

@@ -157,6 +157,11 @@ class Located:
         """A point in the view's coordinates back in the OBJ's."""
         return (self.origin + np.asarray(point) * self.scale) @ self.frame
 
+    def put_on_skin(self, name: str, skin_view: HeightMap, x: float, y: float, fallback_z: float) -> None:
+        """Landmark ``name`` at (x, y) of the view, at the skin's depth there (``fallback_z`` where none shows)."""
+        z = skin_view.sample(np.array([[x, y]]))[0]
+        self.landmarks[name] = self.placed(np.array([x, y, z if np.isfinite(z) else fallback_z]))
+
 
 def locate(head: Head, template: Template, scale: float, progress: Progress = lambda _: None) -> Located:
     """Every template landmark on ``head`` (turned so that its face looks along +z), ``scale`` OBJ units per
@@ -637,8 +642,7 @@ def bound_brow_heads(located: Located, skin_view: HeightMap) -> None:
         point = located.seen(name)
         line = located.seen(f"eye_{side}_inner")[0] + toward_middle * BROW_HEAD_INSIDE * eyes
         if (line - point[0]) * toward_middle > 0.0:
-            z = skin_view.sample(np.array([[line, point[1]]]))[0]
-            located.landmarks[name] = located.placed(np.array([line, point[1], z if np.isfinite(z) else point[2]]))
+            located.put_on_skin(name, skin_view, line, point[1], point[2])
 
 
 def floor_brow_heads(located: Located, sides: list[str], skin_view: HeightMap) -> None:
@@ -651,8 +655,7 @@ def floor_brow_heads(located: Located, sides: list[str], skin_view: HeightMap) -
         point = located.seen(name)
         floor = located.seen(f"eye_{side}_inner")[1] + BROW_HEAD_FLOOR * eyes
         if point[1] < floor:
-            z = skin_view.sample(np.array([[point[0], floor]]))[0]
-            located.landmarks[name] = located.placed(np.array([point[0], floor, z if np.isfinite(z) else point[2]]))
+            located.put_on_skin(name, skin_view, point[0], floor, point[2])
 
 
 def brow_tail(head: Head, located: Located, side: str, skin_view: HeightMap) -> bool:
@@ -710,7 +713,6 @@ def mirror_brows(located: Located, skin_view: HeightMap) -> bool:
     for end in ("inner", "mid", "outer"):
         r, l = located.seen(f"brow_R_{end}"), located.seen(f"brow_L_{end}")
         mean = 0.5 * (r + np.array([2.0 * middle - l[0], l[1], l[2]]))
-        for name, x in ((f"brow_R_{end}", mean[0]), (f"brow_L_{end}", 2.0 * middle - mean[0])):
-            z = skin_view.sample(np.array([[x, mean[1]]]))[0]
-            located.landmarks[name] = located.placed(np.array([x, mean[1], z if np.isfinite(z) else mean[2]]))
+        located.put_on_skin(f"brow_R_{end}", skin_view, mean[0], mean[1], mean[2])
+        located.put_on_skin(f"brow_L_{end}", skin_view, 2.0 * middle - mean[0], mean[1], mean[2])
     return True
