@@ -65,6 +65,8 @@ backdrop:
 identities:
   spread: 0.8         # share of each parameter's range around its default (1: the whole range)
   texture_size: 512   # skin texture side in texels (the bundled head's is 1024; this one halves generation)
+  mesh_detail: 0.5    # mesh density (the bundled head's is 1): at 512² half the triangles look the same and
+                      # draw in two thirds of the time (docs/benchmarks.md, Datasets); 1 for large close-ups
   skin_tones:         # base skin RGB, light to dark; an identity mixes two neighbours
     - [0.94, 0.78, 0.69]
     - [0.86, 0.66, 0.55]

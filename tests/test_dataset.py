@@ -295,7 +295,15 @@ def test_identities_are_drawn_cached_and_labelled(tmp_path):
     for spec_ in SPECS:  # spread 0.8 of each range around the default
         assert spec_.low <= a["params"][spec_.name] <= spec_.high
     assert a == draw(load_config(cfg, load_scene_spec(DEFAULT_SCENE)).identities, 0, 0)  # a function of (seed, k)
-    assert len(list((tmp_path / "cache" / "heads").iterdir())) == 2
+    heads = list((tmp_path / "cache" / "heads").iterdir())
+    assert len(heads) == 2
+
+    def faces(obj: Path) -> int:
+        return sum(line.startswith("f ") for line in obj.read_text().splitlines())
+
+    # mesh_detail 0.5 (the default): skin and ears at about half the bundled head's triangles
+    assert a["mesh_detail"] == 0.5
+    assert faces(heads[0] / "head" / "head.obj") < 0.6 * faces(ROOT / "data" / "head" / "head.obj")
     from game.dataset.run import generate_heads
 
     scenes, generated = generate_heads([a, b], tmp_path / "cache", 1, progress=False)  # cached: none made again

@@ -26,9 +26,10 @@ AU_FIELDS = {
 }
 
 
-def _sources(value: Any, section: str, base: Path, file: str,
-             line: int) -> list[tuple[LineDict, str, Path | None]]:
-    """(mapping, file it came from, path when from a file) for each source of a section."""
+def _sources(value: Any, section: str, base: Path, file: str, line: int,
+             parsed: dict[Path, Any]) -> list[tuple[LineDict, str, Path | None]]:
+    """(mapping, file it came from, path when from a file) for each source of a section; ``parsed`` holds the
+    files read so far (one library file usually gives both sections: it is parsed once)."""
     items = value if isinstance(value, LineList) else [value]
     out = []
     for i, item in enumerate(items):
@@ -43,7 +44,9 @@ def _sources(value: Any, section: str, base: Path, file: str,
             path, found = base / item[:80], False
         if not found:
             raise SceneError(f"'{section}' file '{item}' not found (looked for {path})", file, where)
-        doc = load_yaml(path)
+        if path not in parsed:
+            parsed[path] = load_yaml(path)
+        doc = parsed[path]
         if doc is None:
             doc = LineDict()
             doc.line, doc.key_lines = 1, {}
@@ -84,8 +87,10 @@ def load_facs(action_units: Any, expressions: Any, base: Path, file: str, lines:
               deformers: list[str]) -> Facs:
     """Read and check the scene's ``action_units``/``expressions`` values (either may be None)."""
     facs = Facs(deformers=list(deformers))
+    parsed: dict[Path, Any] = {}
     if action_units is not None:
-        for doc, src, _ in _sources(action_units, "action_units", base, file, lines.get("action_units", 1)):
+        for doc, src, _ in _sources(action_units, "action_units", base, file, lines.get("action_units", 1),
+                                    parsed):
             ctx = Ctx(src)
             for name, node in doc.items():
                 line = doc.line_of(name)
@@ -99,7 +104,8 @@ def load_facs(action_units: Any, expressions: Any, base: Path, file: str, lines:
                     raise ctx.fail(f"action unit '{name}' needs 'muscles', 'R' or 'L'", line)
                 facs.action_units[name] = ActionUnit(name, values["name"] or "", both, sides, src, line)
     if expressions is not None:
-        for doc, src, path in _sources(expressions, "expressions", base, file, lines.get("expressions", 1)):
+        for doc, src, path in _sources(expressions, "expressions", base, file, lines.get("expressions", 1),
+                                       parsed):
             ctx = Ctx(src)
             if path is not None:
                 facs.expression_files.append(path)

@@ -88,14 +88,15 @@ def generate_geometry(
     ]
     objects = [_skin_object(skin)] + [_part_object(e, "eye") for e in eyes]
     objects.append(_part_object(mouth_interior(an, skin), "mouth"))
-    objects += [_part_object(ear(fld, side), "ear") for side in (-1.0, 1.0)]
+    objects += [_part_object(ear(fld, side, detail or Detail()), "ear") for side in (-1.0, 1.0)]
     return skin, fld, objects
 
 
-def generate(params: HeadParams | None = None, skin_size: int = SKIN_SIZE) -> HeadAsset:
-    """``skin_size``: the skin textures' side in texels (datasets use 512: about a quarter of the 1024² cost)."""
+def generate(params: HeadParams | None = None, skin_size: int = SKIN_SIZE, detail: Detail | None = None) -> HeadAsset:
+    """``skin_size``: the skin textures' side in texels (datasets use 512: about a quarter of the 1024² cost);
+    ``detail``: the mesh density (datasets' small images draw as well from fewer, larger triangles)."""
     params = params or HeadParams()
-    skin, fld, objects = generate_geometry(params)
+    skin, fld, objects = generate_geometry(params, detail)
     skin_obj = objects[0]
     diffuse, normal = skin_textures(fld, skin_obj.uvs[skin_obj.face_uvs], skin_obj.positions[skin_obj.faces],
                                     skin_size)
