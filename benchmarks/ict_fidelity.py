@@ -233,8 +233,17 @@ shape. Until the muscles had `spread` (docs/scene-format.md: the pull blurred al
 skin is one elastic sheet) seven AUs stayed below it (AU1 0.80, AU6 0.76, AU9 0.82, AU10 0.81, AU15 0.80,
 AU16 0.79, AU22 0.83): a Waters cone stops at its edge and the artist's fields fade out over centimetres. Per-muscle
 widths chosen by coordinate descent against these shapes, strengths rescaled to ratio 1, and a new placement of
-the inner frontalis (a bounded Nelder-Mead search with the spread) lift them to 0.86–0.91. AU6 needed a new kind:
+the inner frontalis (a bounded Nelder-Mead search with the spread) lift them to 0.86–0.91. AU4, AU6 and AU12
+needed a new kind, and every AU lost the creases its muscles' rims drew:
 
+- `AU4` (brow lowerer, 0.894 before; now 0.974, ratio 1.01). The corrugator and procerus met the goal but
+  dragged the whole forehead down, where browDown keeps the forehead and rolls the brow's lower edge down, toward
+  the midline and forward over the upper lid, which recedes under it into a fold: the detail a viewer reads as a
+  frown (an expression classifier read the baked anger 0.12 without it, 0.28 with browDown's fine part alone
+  added, docs/expression-reading.md). AU4 now adds `brow_pads_R/L` (kind `pads`, 16 of radius 1.5 cm per side,
+  no spread: 0.5 cm smoothed the forehead but lost the fold): centres picked greedily among skin points within
+  3.5 cm of the brow landmarks and the glabella, placed from the nearest brow landmark, moves by ridge least
+  squares against browDown minus AU4's muscles. The auto-rigged ICT gets 0.953 (ratio 0.95).
 - `AU6` (cheek raiser, 0.77 before; now 0.89, ratio 1.03). cheekSquint lifts the lower lid and the cheek, carries
   the side of the face forward down to the jaw line, draws the lip corner back and out and the side of the head
   around the ear a little down: the orbital orbicularis tightening, and mostly the tissue it pushes ahead of it.
@@ -255,7 +264,8 @@ the inner frontalis (a bounded Nelder-Mead search with the spread) lift them to 
   0.92; from four on the search puts two pads almost on top of each other with opposite moves (a ring-shaped
   field, moves cancelling), which was not kept. Joy, which fires AU6 at 1.0, went from 0.920 to 0.924 (ratio 1.01
   to 1.06).
-- `AU12` (lip corner puller, 0.918/0.915 before; now 0.928/0.925, ratio 1.15/1.16). The zygomatic moved the
+- `AU12` (lip corner puller, 0.918/0.915 before; 0.928/0.925 with these pads, ratio 1.15/1.16; the zygomatic's
+  smooth edge below took it to 0.939/0.937). The zygomatic moved the
   corner as far as mouthSmile does but left the midline where it was: at both sides' AU12 the upper lip centre
   rose 0.20 cm and the lower 0.00, where the artist's smile carries the whole mouth up into a curve (0.35 and
   0.40 cm, and the chin with it). AU12 now adds `lip_lift_R/L` (kind `pads`, three per side, L the mirror of R,
@@ -276,6 +286,16 @@ the inner frontalis (a bounded Nelder-Mead search with the spread) lift them to 
   beside them dips, and the lower lip centre drops as before. A corner-holding pad (a ball lifting the corner up
   and in) was tried first and gave 0.970, but a ball lifts both lips alike, so the upper lip's corners rose into
   horns instead of dipping.
+- Creases where the artist has none. The whole-field cosine cannot see a rim, but a viewer (and an expression
+  classifier, docs/expression-reading.md) reads one: baked into the mesh and rendered with exact normals, the
+  zygomatic major's Waters cone (`edge: linear`, the weight meeting 0 at a slope) drew a line from the nose wing up
+  across the cheek to the temple, the lower lid's reach an arc under each eye, the outer frontalis' outline a ridge
+  above the brow. Joy smoothed along the skin (20 umbrella steps) read 0.79 happy where it read 0.30. The
+  zygomatic is now `edge: smooth` with `spread: 0.5` (its angle, falloffs and strength re-fitted by Nelder-Mead on
+  AU12's cosine plus half of joy's, the lip corner kept at ≥ 0.95 of the artist's travel: AU12 0.928 → 0.939,
+  ratio 1.15 → 1.09), the lower lids `spread: 1` (AU7 0.854 → 0.870; their margin now rises 0.92 times the
+  artist's in AU7, 1.18 before), the outer frontalis spread 1 (AU2 0.909 → 0.915). The upper lid cannot be
+  spread: it would no longer close (the blink gap 0.065 → 0.17 cm at 0.5).
 
 ## Expression recipes and AU24
 

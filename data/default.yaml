@@ -77,6 +77,10 @@ zones:
 # standard rig's as `mimika rig` calibrates them for this head (see their comment below).
 # 'spread' (cm) as in the standard rig carries each pull along the skin past the cone's edge, so the forehead
 # and glabella fold smoothly in surprise and anger; strengths raised so each muscle's reach stays as it was.
+# The outer frontalis (1 cm, was 0.5: its sheet's outline drew a ridge above the brow) and the lower lids (1 cm:
+# their weight's fall drew an arc under the eye) spread further as in the standard rig; the frontalis' strength
+# and the lids' overshoot solved (brentq) so the outer brow and the lower lid's margin travel as far as before.
+# The zygomatic major keeps no spread (its edge was already smooth; 0.5-1 cm left its line at the nose wing).
 action_units: facs.yaml
 expressions: facs.yaml
 muscles:
@@ -104,25 +108,25 @@ muscles:
     slide: true
   - name: frontalis_outer_R
     type: sheet
-    spread: 0.5
+    spread: 1
     fibres: 4
     attachments: [{at: forehead_center, offset: [-3.04, 2.5667, -1.3795]}, {at: forehead_center, offset: [-7.92, 1.2367, -3.3695]}]
     insertions: [{at: brow_R_mid, offset: [-0.5998, 0.151, 1.3497]}, {at: brow_R_outer, offset: [0.9364, 0.8495, 2.0263]}]
     angle: 34.01
     falloff_start: 1
     falloff_end: 1.25
-    strength: 0.1763
+    strength: 0.1974
     slide: true
   - name: frontalis_outer_L
     type: sheet
-    spread: 0.5
+    spread: 1
     fibres: 4
     attachments: [{at: forehead_center, offset: [3.04, 2.5667, -1.3795]}, {at: forehead_center, offset: [7.92, 1.2367, -3.3695]}]
     insertions: [{at: brow_L_mid, offset: [0.5998, 0.151, 1.3497]}, {at: brow_L_outer, offset: [-0.9364, 0.8495, 2.0263]}]
     angle: 34.01
     falloff_start: 1
     falloff_end: 1.25
-    strength: 0.1763
+    strength: 0.1974
     slide: true
   - name: corrugator_R
     type: linear
@@ -140,6 +144,45 @@ muscles:
     angle: 60
     strength: 0.6888
     slide: true
+  # AU4's brow tissue as the standard rig places it (game/rig/standard.py), not tuned for this head
+  - name: brow_pads_R
+    type: pads
+    pads:
+      - {center: {at: brow_R_mid, offset: [0.43, 3.29, -1.11]}, radius: 1.5, move: [-0.152, 0.123, -0.155]}
+      - {center: {at: brow_R_mid, offset: [-0.1, 2.27, -0.96]}, radius: 1.5, move: [-0.148, 0.146, -0.193]}
+      - {center: {at: brow_R_mid, offset: [-1.3, 2.22, -2.12]}, radius: 1.5, move: [-0.133, 0.145, -0.214]}
+      - {center: {at: brow_R_mid, offset: [1.37, 2, -0.06]}, radius: 1.5, move: [-0.15, 0.151, -0.154]}
+      - {center: {at: brow_R_inner, offset: [0.56, 1.18, -0.24]}, radius: 1.5, move: [-0.067, 0.128, -0.021]}
+      - {center: {at: brow_R_mid, offset: [-0.07, 0.21, -0.14]}, radius: 1.5, move: [0.118, -0.014, -0.077]}
+      - {center: {at: brow_R_outer, offset: [-0.15, 1.22, -0.69]}, radius: 1.5, move: [0.007, 0.138, -0.002]}
+      - {center: {at: brow_R_outer, offset: [0.53, 0.57, 0.74]}, radius: 1.5, move: [0.092, 0.059, -0.022]}
+      - {center: {at: brow_R_mid, offset: [0.74, -0.67, 0.45]}, radius: 1.5, move: [0.116, -0.217, 0.121]}
+      - {center: {at: brow_R_inner, offset: [-0.45, -0.83, -0.23]}, radius: 1.5, move: [0.101, -0.107, 0.094]}
+      - {center: {at: brow_R_mid, offset: [-0.89, -1.22, -0.39]}, radius: 1.5, move: [0.061, -0.161, 0.126]}
+      - {center: {at: brow_R_outer, offset: [-0.49, -0.41, -1.11]}, radius: 1.5, move: [0.067, 0.108, 0.131]}
+      - {center: {at: brow_R_outer, offset: [-1.24, -0.44, -3.17]}, radius: 1.5, move: [0.068, 0.073, 0.15]}
+      - {center: {at: brow_R_mid, offset: [-0.13, -2.17, -0.7]}, radius: 1.5, move: [-0.163, 0.029, -0.099]}
+      - {center: {at: brow_R_mid, offset: [1.17, -2.38, -0.39]}, radius: 1.5, move: [-0.058, 0.017, -0.032]}
+      - {center: {at: brow_R_outer, offset: [0.82, -2.43, 0.44]}, radius: 1.5, move: [-0.073, 0.025, -0.037]}
+  - name: brow_pads_L
+    type: pads
+    pads:
+      - {center: {at: brow_L_mid, offset: [-0.43, 3.29, -1.11]}, radius: 1.5, move: [0.152, 0.123, -0.155]}
+      - {center: {at: brow_L_mid, offset: [0.1, 2.27, -0.96]}, radius: 1.5, move: [0.148, 0.146, -0.193]}
+      - {center: {at: brow_L_mid, offset: [1.3, 2.22, -2.12]}, radius: 1.5, move: [0.133, 0.145, -0.214]}
+      - {center: {at: brow_L_mid, offset: [-1.37, 2, -0.06]}, radius: 1.5, move: [0.15, 0.151, -0.154]}
+      - {center: {at: brow_L_inner, offset: [-0.56, 1.18, -0.24]}, radius: 1.5, move: [0.067, 0.128, -0.021]}
+      - {center: {at: brow_L_mid, offset: [0.07, 0.21, -0.14]}, radius: 1.5, move: [-0.118, -0.014, -0.077]}
+      - {center: {at: brow_L_outer, offset: [0.15, 1.22, -0.69]}, radius: 1.5, move: [-0.007, 0.138, -0.002]}
+      - {center: {at: brow_L_outer, offset: [-0.53, 0.57, 0.74]}, radius: 1.5, move: [-0.092, 0.059, -0.022]}
+      - {center: {at: brow_L_mid, offset: [-0.74, -0.67, 0.45]}, radius: 1.5, move: [-0.116, -0.217, 0.121]}
+      - {center: {at: brow_L_inner, offset: [0.45, -0.83, -0.23]}, radius: 1.5, move: [-0.101, -0.107, 0.094]}
+      - {center: {at: brow_L_mid, offset: [0.89, -1.22, -0.39]}, radius: 1.5, move: [-0.061, -0.161, 0.126]}
+      - {center: {at: brow_L_outer, offset: [0.49, -0.41, -1.11]}, radius: 1.5, move: [-0.067, 0.108, 0.131]}
+      - {center: {at: brow_L_outer, offset: [1.24, -0.44, -3.17]}, radius: 1.5, move: [-0.068, 0.073, 0.15]}
+      - {center: {at: brow_L_mid, offset: [0.13, -2.17, -0.7]}, radius: 1.5, move: [0.163, 0.029, -0.099]}
+      - {center: {at: brow_L_mid, offset: [-1.17, -2.38, -0.39]}, radius: 1.5, move: [0.058, 0.017, -0.032]}
+      - {center: {at: brow_L_outer, offset: [-0.82, -2.43, 0.44]}, radius: 1.5, move: [0.073, 0.025, -0.037]}
   - name: orbicularis_oculi_R
     type: sphincter
     spread: 0.5
@@ -362,11 +405,12 @@ muscles:
     objects: [skin]
   - name: lid_lower_R
     type: eyelid
+    spread: 1
     center: eye_R_center
     lid: lid_R_lower
     closed_at: {at: lid_R_upper, offset: [0, -0.1, 0]}
     radius: eye_radius
-    overshoot: 0.8
+    overshoot: 1.016
     margin: 40
     hold: 0.15
     reach: 120
@@ -376,11 +420,12 @@ muscles:
     objects: [skin]
   - name: lid_lower_L
     type: eyelid
+    spread: 1
     center: eye_L_center
     lid: lid_L_lower
     closed_at: {at: lid_L_upper, offset: [-0, -0.1, 0]}
     radius: eye_radius
-    overshoot: 0.8
+    overshoot: 1.016
     margin: 40
     hold: 0.15
     reach: 120

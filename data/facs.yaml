@@ -15,11 +15,11 @@ action_units:
     name: outer brow raiser
     R: {frontalis_outer_R: 1.0}
     L: {frontalis_outer_L: 1.0}
-  AU4:
+  AU4:  # corrugator and procerus, and the brow tissue they roll over the upper lid (game/rig/standard.py)
     name: brow lowerer
     muscles: {procerus: 0.6}
-    R: {corrugator_R: 1.0}
-    L: {corrugator_L: 1.0}
+    R: {corrugator_R: 1.0, brow_pads_R: 1.0}
+    L: {corrugator_L: 1.0, brow_pads_L: 1.0}
   AU5:
     name: upper lid raiser
     R: {lid_upper_R: -0.27}

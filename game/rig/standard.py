@@ -28,13 +28,49 @@ SIDED: list[Spec] = [
      "attachments": [at("forehead_center", -0.62, 4.23, 0.95), at("forehead_center", -6.51, 3.3, 0.47)],
      "insertions": [at("brow_R_inner", -0.38, 0.11, 3.26), at("brow_R_inner", -3.84, 1.82, 0.85)], "angle": 27.79,
      "falloff_start": 1.0, "falloff_end": 1.4, "strength": 0.4556, "slide": True},
-    {"name": "frontalis_outer_R", "type": "sheet", "spread": 0.5, "fibres": 4,
+    # a sheet's fibres meet 0 at a slope at their cones' edges (no 'edge' option): with 0.5 cm of spread the
+    # outline drew a bumpy ridge above the brow (AU2); 1 cm smooths it away. Strength rescaled to ARKit's norm
+    # (ratio 1, browOuterUp_R) after the spread: AU2R 0.909 -> 0.915 (0.75 cm: 0.914, 1.25 cm: 0.911)
+    {"name": "frontalis_outer_R", "type": "sheet", "spread": 1.0, "fibres": 4,
      "attachments": [at("forehead_center", -3.04, 2.98, -1.61), at("forehead_center", -7.92, 1.65, -3.6)],
      "insertions": [at("brow_R_mid", -0.64, 0.19, 1.32), at("brow_R_outer", 0.77, 0.33, 1.12)],
-     "angle": 34.01, "falloff_start": 1.0, "falloff_end": 1.25, "strength": 0.1657, "slide": True},
+     "angle": 34.01, "falloff_start": 1.0, "falloff_end": 1.25, "strength": 0.1849, "slide": True},
     {"name": "corrugator_R", "type": "linear", "spread": 1.5, "attachment": at("glabella", 4.32, -6.8, 7.24),
      "insertion": at("brow_R_mid", -3.07, 0.51, 7.73), "angle": 43.35, "strength": 0.1617,
      "slide": True},
+    # AU4's brow tissue (engine/deform/kinds/pads.py): corrugator and procerus lower the brow in one smooth field
+    # (AU4R cosine 0.894 vs browDown_R), but what makes ICT's artist's brow read as angry is finer: the brow rolls
+    # down and forward over the upper lid, which recedes under it into a fold, and the forehead above is not
+    # dragged down with it (the classifier read anger 0.12 on our baked anger, 0.28 with browDown's detail alone
+    # added). Fitted on the hand ICT rig: centres greedily (matching pursuit) among the skin vertices within
+    # 3.5 cm of the brow landmarks and the glabella, radius 0.8/1.1/1.5 cm (1.5 always won; with 2.2 allowed the
+    # fit took ICT's smooth field over the detail: the auto rig read 0.45, not 0.63), 16 picked, written as
+    # offsets from the nearest brow landmark; moves by ridge least squares (lambda 1e-4) against browDown_R minus
+    # AU4R's muscles. AU4R 0.894 -> 0.974; baked anger reads 0.47 (ARKit's 0.39). No spread: 0.5 cm smoothed the
+    # forehead's faint lumps but lost the fold (0.36). Not calibrated (no REACH_CM entry): moves scale with the head
+    {"name": "brow_pads_R", "type": "pads", "pads": [
+        # the forehead: held up and back against the corrugator's and procerus' broad downward drag
+        {"center": at("brow_R_mid", 0.43, 3.29, -1.11), "radius": 1.5, "move": [-0.152, 0.123, -0.155]},
+        {"center": at("brow_R_mid", -0.1, 2.27, -0.96), "radius": 1.5, "move": [-0.148, 0.146, -0.193]},
+        {"center": at("brow_R_mid", -1.3, 2.22, -2.12), "radius": 1.5, "move": [-0.133, 0.145, -0.214]},
+        {"center": at("brow_R_mid", 1.37, 2.0, -0.06), "radius": 1.5, "move": [-0.15, 0.151, -0.154]},
+        # the brow's top edge: drawn toward the midline, its inner end held up, so the brow bunches below it
+        {"center": at("brow_R_inner", 0.56, 1.18, -0.24), "radius": 1.5, "move": [-0.067, 0.128, -0.021]},
+        {"center": at("brow_R_mid", -0.07, 0.21, -0.14), "radius": 1.5, "move": [0.118, -0.014, -0.077]},
+        {"center": at("brow_R_outer", -0.15, 1.22, -0.69), "radius": 1.5, "move": [0.007, 0.138, -0.002]},
+        {"center": at("brow_R_outer", 0.53, 0.57, 0.74), "radius": 1.5, "move": [0.092, 0.059, -0.022]},
+        # the brow's lower edge: rolled down, toward the midline and forward over the upper lid
+        {"center": at("brow_R_mid", 0.74, -0.67, 0.45), "radius": 1.5, "move": [0.116, -0.217, 0.121]},
+        {"center": at("brow_R_inner", -0.45, -0.83, -0.23), "radius": 1.5, "move": [0.101, -0.107, 0.094]},
+        {"center": at("brow_R_mid", -0.89, -1.22, -0.39), "radius": 1.5, "move": [0.061, -0.161, 0.126]},
+        # the brow's tail and the temple: forward, lowered less than the corrugator lowers them
+        {"center": at("brow_R_outer", -0.49, -0.41, -1.11), "radius": 1.5, "move": [0.067, 0.108, 0.131]},
+        {"center": at("brow_R_outer", -1.24, -0.44, -3.17), "radius": 1.5, "move": [0.068, 0.073, 0.15]},
+        # the upper lid below the brow and the outer canthus: drawn back under the overhang (the fold)
+        {"center": at("brow_R_mid", -0.13, -2.17, -0.7), "radius": 1.5, "move": [-0.163, 0.029, -0.099]},
+        {"center": at("brow_R_mid", 1.17, -2.38, -0.39), "radius": 1.5, "move": [-0.058, 0.017, -0.032]},
+        {"center": at("brow_R_outer", 0.82, -2.43, 0.44), "radius": 1.5, "move": [-0.073, 0.025, -0.037]},
+    ]},
     # orbital part: the arc below the eye mostly rises as it shortens (sideways 0.05), pushing the cheek up and
     # a little forward; 'smooth' so its rim leaves no crease on the cheek
     {"name": "orbicularis_oculi_R", "type": "sphincter", "spread": 0.5,
@@ -62,12 +98,22 @@ SIDED: list[Spec] = [
     {"name": "zygomatic_minor_R", "type": "linear", "spread": 1.0,
      "attachment": at("cheekbone_R", 0.0, 0.0, -0.5), "insertion": at("upper_lip_center", -1.7, -0.3, -0.5),
      "angle": 25, "strength": 0.123, "slide": True},
-    # zygomatic major and depressor anguli: 1.15x the strength that matches ARKit's field norm (ratio 1),
-    # because their field spreads wider than the artist's and the lip corner, which is what a viewer reads,
-    # moved only 0.82x as far (smile, frown); now ~0.95x, at ratio 1.15
-    {"name": "zygomatic_major_R", "type": "linear",
+    # depressor anguli: 1.15x the strength that matches ARKit's field norm (ratio 1), because its field spreads
+    # wider than the artist's and the lip corner, which is what a viewer reads, moved only 0.82x as far (frown);
+    # now ~0.95x, at ratio 1.15.
+    # zygomatic major: the thesis' linear edge met 0 at a slope all along the cone's rim and drew a crease from
+    # the nose wing up across the cheek (a fold no smile has; the nasolabial one runs down to the lip corner), so
+    # its weight reaches 0 flat ('smooth') and the skin carries it 0.5 cm further. Angle, strength and falloff by
+    # a Nelder-Mead search (90 evaluations from the linear edge's values) on AU12R's cosine vs mouthSmile_R plus
+    # half joy's, with the lip corner kept >= 0.95x the artist's travel and the ratio in [0.9, 1.2]: AU12R 0.928
+    # -> 0.939 (ratio 1.15 -> 1.09, the corner 0.95x -> 0.98x); the full effect reaches past the insertion.
+    # Spreads 0 and 1 cm, refitted, gave 0.936 and 0.935, and 1 cm flattened the cheek's bulge with the crease:
+    # the FER classifier (benchmarks/expression_reading.py) read joy, live on this rig at intensities 0.8-1.1,
+    # 0.15-0.30 (linear edge 0.27-0.60, no spread 0.24-0.57, 0.5 cm 0.42-0.61)
+    {"name": "zygomatic_major_R", "type": "linear", "spread": 0.5,
      "attachment": at("zygomatic_origin_R", -1.86, 2.19, -3.25),
-     "insertion": at("lip_corner_R", -0.71, 0.49, -1.39), "angle": 26.1, "strength": 0.2078},
+     "insertion": at("lip_corner_R", -0.71, 0.49, -1.39), "angle": 23.44, "falloff_start": 8.84,
+     "falloff_end": 11.48, "strength": 0.1801, "edge": "smooth"},
     # AU12's lips (engine/deform/kinds/pads.py): the zygomatic lifts the corner, but ICT's mouthSmile carries the
     # whole mouth up into a curve (both lip centres and the chin ~0.2 cm per side) and keeps the midline from being
     # dragged to the smiling side. Centres and radii placed by hand after a greedy search (lip midline, chin), moves
@@ -102,8 +148,12 @@ SIDED: list[Spec] = [
      "range": [-0.6, 1.0], "overshoot": 1.14, "margin": 45.45, "hold": 0.06, "reach": 24.52, "shell": 2.1,
      "width": 2.6, "objects": "LIDS"},
     # the lower lid (and the skin below it, as the palpebral orbicularis tightens) turns up and toward the
-    # medial canthus: the axis is tilted from 'right' toward 'up'
-    {"name": "lid_lower_R", "type": "eyelid", "center": "eye_R_center", "lid": "lid_R_lower",
+    # medial canthus: the axis is tilted from 'right' toward 'up'. Its weight's fall below the lid, though
+    # smoothstepped, is steep enough to draw an arc line under the eye (AU6, AU7); spread 1 cm along the skin it
+    # is gone, and the fit improves (AU6R 0.887 -> 0.893, AU7R 0.854 -> 0.870 at ratio 1.08 -> 0.94; 0.5 cm
+    # left the line and gained half of that). The margin now rises 0.92x the artist's in AU7 (1.18x before), so
+    # the overshoot stays (0.656 would restore the old travel)
+    {"name": "lid_lower_R", "type": "eyelid", "spread": 1.0, "center": "eye_R_center", "lid": "lid_R_lower",
      "closed_at": at("lid_R_upper", 0.0, -0.1, 0.0), "radius": "eye_radius", "overshoot": 0.5,
      "margin": 40.0, "hold": 0.15, "reach": 120.0, "shell": 2.26, "width": 2.36, "axis": [1.0, -0.441, -0.063],
      "objects": "LIDS"},
@@ -148,13 +198,13 @@ GAZE: list[Spec] = [
 # rig scales every head's muscles to it (game/rig/calibrate.py, which also prints this table).
 REACH_CM = {
     "frontalis_inner_R": 0.5889,
-    "frontalis_outer_R": 0.8570,
+    "frontalis_outer_R": 0.8035,
     "corrugator_R": 0.5438,
     "orbicularis_oculi_R": 0.9231,
     "levator_nasi_R": 0.8368,
     "levator_labii_R": 0.5339,
     "zygomatic_minor_R": 0.4215,
-    "zygomatic_major_R": 1.6085,
+    "zygomatic_major_R": 1.5229,
     "buccinator_R": 0.8621,
     "risorius_R": 0.9529,
     "depressor_anguli_R": 0.5630,
