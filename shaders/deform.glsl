@@ -23,6 +23,8 @@ void deform(vec3 p0, vec3 n0, ivec2 span, out vec3 p, out vec3 n) {
         vec4 head = texelFetch(u_influence, t);
         float c = u_contraction[int(head.x)];
         int kind = int(head.y);
+        // most muscles rest in any one frame, and a resting ADD or BLEND entry adds exactly 0: skip its two fetches
+        if (c == 0.0 && kind != 2) continue;
         if (kind == 2) {
             int slot = int(head.z);
             vec3 pivot = u_pivot[slot];

@@ -118,10 +118,10 @@ def test_a_changed_parameter_landmark_or_code_builds_again(tmp_path, builds, mon
     first = load_scene(path)
     count = len(builds)
     names = [d.name for d in first.spec.deformers]
-    at = names.index("zygomatic_major_R")
+    at = names.index("risorius_R")
 
     text = path.read_text()
-    block = text.index("- name: zygomatic_major_R")
+    block = text.index("- name: risorius_R")
     strength = re.compile(r"strength: ([0-9.]+)\n").search(text, block)
     assert strength and first.spec.deformers[at].spread == 0.0  # unspread: the basis scales with the strength
     old = float(strength.group(1))
@@ -261,6 +261,31 @@ def test_the_obj_parse_is_kept_by_content_and_never_trusted_when_damaged(tmp_pat
     assert moved.positions[0, 0] == 0.125 and np.array_equal(moved.positions[1:], reference.positions[1:])
 
 
+def test_the_mesh_split_is_kept_and_equals_a_fresh_build(tmp_path):
+    from dataclasses import fields
+
+    from engine.geometry.mesh import build_mesh
+    from engine.geometry.objfile import read_obj
+
+    obj = read_obj(DATA / "head" / "head.obj")
+    draw = [name for name in obj.parts if name != "mouth"]
+    cache = tmp_path / CACHE_FOLDER
+    fresh = build_mesh(obj, draw, "+y", "+z")
+    for _ in range(2):  # stored, then served
+        kept = build_mesh(obj, draw, "+y", "+z", cache)
+        assert len(list(cache.glob("*.npz"))) == 1
+        for f in fields(fresh):
+            a, b = getattr(fresh, f.name), getattr(kept, f.name)
+            if isinstance(a, np.ndarray):
+                assert a.dtype == b.dtype and np.array_equal(a, b), f.name
+            elif isinstance(a, dict):
+                assert a.keys() == b.keys() and all(np.array_equal(a[k], b[k]) for k in a), f.name
+            else:
+                assert a == b, f.name
+    build_mesh(obj, list(obj.parts), "+y", "+z", cache)  # other parts drawn: another entry
+    assert len(list(cache.glob("*.npz"))) == 2
+
+
 def test_an_obj_the_block_reader_declines_is_read_by_lines_uncached(tmp_path):
     from engine.geometry.objfile import read_obj
 
@@ -286,7 +311,7 @@ def test_live_edits_are_seen_at_once_and_not_stored(tmp_path):
     try:
         app.step(1 / 60)
         entries = sorted((tmp_path / CACHE_FOLDER).glob("*.npz"))
-        assert len(entries) == 3  # the OBJ, the bases, the influence
+        assert len(entries) == 4  # the OBJ, the mesh's split, the bases, the influence
         save(path, GRID_SCENE.replace("[0.8, -0.7, -0.2]]", "[0.9, -0.8, -0.2]]"))
         app.step(1 / 60)
         assert app.get(ReloadStatus).last_changed == ["tri"]
@@ -295,6 +320,6 @@ def test_live_edits_are_seen_at_once_and_not_stored(tmp_path):
         mesh = fresh.mesh
         assert same_influence(live, pack(fresh.bases, mesh.rest, mesh.triangles,
                                          face_normal_sums(mesh.rest, mesh.triangles)))
-        assert len(sorted((tmp_path / CACHE_FOLDER).glob("*.npz"))) == 4  # + the new bases; no influence
+        assert len(sorted((tmp_path / CACHE_FOLDER).glob("*.npz"))) == 5  # + the new bases; no influence
     finally:
         app.stop()

@@ -8,6 +8,7 @@ cannot be written just goes without a cache.
 from __future__ import annotations
 
 import contextlib
+import functools
 import hashlib
 import io
 import zipfile
@@ -43,6 +44,16 @@ def key_of(*parts: bytes | str | float | np.ndarray) -> str:
 def file_digest(path: Path | str) -> str:
     """The sha256 of a file's bytes, hex (raises OSError where it cannot be read)."""
     return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+@functools.cache
+def source_digest(path: str) -> str | None:
+    """The digest of a module's source (``__file__``), part of the keys of what it derives: None where it cannot be
+    read, and then its callers cache nothing, since a changed module could not be told from the old one."""
+    try:
+        return file_digest(path)
+    except OSError:
+        return None
 
 
 def _digest(arrays: dict[str, np.ndarray]) -> np.ndarray:

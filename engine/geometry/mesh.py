@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
+from engine.core.cache import cached, key_of, source_digest
 from engine.core.numeric import normalize
 from engine.geometry.objfile import Material, ObjData
 
@@ -68,8 +70,10 @@ def face_normal_sums(positions: np.ndarray, triangles: np.ndarray) -> np.ndarray
     return sums
 
 
-def build_mesh(obj: ObjData, draw: list[str], up: str, front: str) -> MeshData:
-    """Triangles of the ``draw`` parts, split per distinct (position, uv) for rendering."""
+def build_mesh(obj: ObjData, draw: list[str], up: str, front: str, cache: Path | None = None) -> MeshData:
+    """Triangles of the ``draw`` parts, split per distinct (position, uv) for rendering. With a ``cache`` folder
+    (engine.core.cache; a scene's) the split, normals and tangents are kept there, keyed by the corners,
+    positions and texture coordinates they come from and by this module's source."""
     corner_v: list[np.ndarray] = []
     corner_t: list[np.ndarray] = []
     group_keys: list[tuple[str, str]] = []
@@ -91,6 +95,42 @@ def build_mesh(obj: ObjData, draw: list[str], up: str, front: str) -> MeshData:
             group_tris.append(tri)
     cv = np.concatenate(corner_v)
     ct = np.concatenate(corner_t)
+    rest = obj.positions
+    uvs = obj.uvs if len(obj.uvs) else np.zeros((1, 2))
+    code = source_digest(__file__)
+    if cache is not None and code is not None:
+        key = key_of(b"mesh-1", code, rest, uvs, cv, ct)
+        arrays = cached(cache, key, lambda: _split(rest, uvs, cv, ct))
+    else:
+        arrays = _split(rest, uvs, cv, ct)
+    triangles = cv.reshape(-1, 3)
+    groups: list[DrawGroup] = []
+    first = 0
+    for (name, mat), tris in zip(group_keys, group_tris, strict=True):
+        count = len(tris) * 3
+        material = obj.materials.get(mat) or Material(mat or name)
+        groups.append(DrawGroup(name, material, first, count))
+        first += count
+    drawn = sorted_unique(cv)
+    lo, hi = rest[drawn].min(axis=0), rest[drawn].max(axis=0)
+    return MeshData(
+        rest=rest,
+        normals=arrays["normals"],
+        triangles=triangles,
+        vertex_pos=arrays["vertex_pos"],
+        vertex_uv=arrays["vertex_uv"],
+        vertex_tangent=arrays["vertex_tangent"],
+        indices=arrays["indices"],
+        groups=groups,
+        part_positions=part_positions,
+        frame=frame_matrix(up, front),
+        size=float(np.linalg.norm(hi - lo)),
+    )
+
+
+def _split(rest: np.ndarray, uvs: np.ndarray, cv: np.ndarray, ct: np.ndarray) -> dict[str, np.ndarray]:
+    """Render vertices, their triangles' indices, normals and tangents from the drawn corners (position and uv
+    index of each)."""
     # one render vertex per distinct (position, uv) pair, in (position, uv) order: a 1-D key and a sort, ~10x
     # faster than np.unique(axis=0) on the pairs
     span = int(ct.max(initial=-1)) + 2
@@ -103,37 +143,12 @@ def build_mesh(obj: ObjData, draw: list[str], up: str, front: str) -> MeshData:
     unique_keys = ordered[fresh]
     vertex_pos = unique_keys // span
     uv_index = unique_keys % span - 1
-    uvs = obj.uvs if len(obj.uvs) else np.zeros((1, 2))
     vertex_uv = np.where(uv_index[:, None] >= 0, uvs[np.clip(uv_index, 0, None)], 0.0).astype(np.float32)
-
-    rest = obj.positions
-    triangles = cv.reshape(-1, 3)
-    normals = normalize(face_normal_sums(rest, triangles))
-
-    groups: list[DrawGroup] = []
-    first = 0
-    for (name, mat), tris in zip(group_keys, group_tris, strict=True):
-        count = len(tris) * 3
-        material = obj.materials.get(mat) or Material(mat or name)
-        groups.append(DrawGroup(name, material, first, count))
-        first += count
+    normals = normalize(face_normal_sums(rest, cv.reshape(-1, 3)))
     indices = inverse.astype(np.uint32)
     tangents = vertex_tangents(rest[vertex_pos], vertex_uv, normals[vertex_pos], indices.reshape(-1, 3))
-    drawn = sorted_unique(cv)
-    lo, hi = rest[drawn].min(axis=0), rest[drawn].max(axis=0)
-    return MeshData(
-        rest=rest,
-        normals=normals,
-        triangles=triangles,
-        vertex_pos=vertex_pos,
-        vertex_uv=vertex_uv,
-        vertex_tangent=tangents,
-        indices=indices,
-        groups=groups,
-        part_positions=part_positions,
-        frame=frame_matrix(up, front),
-        size=float(np.linalg.norm(hi - lo)),
-    )
+    return {"vertex_pos": vertex_pos, "vertex_uv": vertex_uv, "indices": indices, "normals": normals,
+            "vertex_tangent": tangents}
 
 
 def vertex_tangents(pos: np.ndarray, uv: np.ndarray, nrm: np.ndarray, tris: np.ndarray) -> np.ndarray:

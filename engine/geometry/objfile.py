@@ -10,12 +10,11 @@ import hashlib
 import math
 import warnings as pywarnings
 from dataclasses import dataclass, field
-from functools import cache
 from pathlib import Path
 
 import numpy as np
 
-from engine.core.cache import cached, file_digest, key_of
+from engine.core.cache import cached, key_of, source_digest
 from engine.core.errors import SceneError
 
 
@@ -95,13 +94,9 @@ def read_obj(path: Path, cache: Path | None = None) -> ObjData:
     return _read_obj_lines(path, text)
 
 
-@cache
 def _parser_digest() -> str | None:
     """This parser's source: part of every cached parse's key (None, and no cache, where it cannot be read)."""
-    try:
-        return file_digest(__file__)
-    except OSError:
-        return None
+    return source_digest(__file__)
 
 
 def _text(raw: bytes) -> str:

@@ -58,7 +58,7 @@ def build_scene(spec: SceneSpec, obj: ObjData | None = None) -> Scene:
     select = spec.select if spec.select is not None else draw
     _check_parts(spec, obj, select, "select")
     obj = _with_materials(spec, obj)
-    mesh = build_mesh(obj, draw, spec.up, spec.front)
+    mesh = build_mesh(obj, draw, spec.up, spec.front, cache_beside(spec.path))
     if not mesh.size > 0.0:  # the camera distance and every tolerance are multiples of the size
         raise SceneError("the drawn mesh has no extent: all its vertices are at the same point", obj.path)
     if spec.camera.target is not None:  # checked here so 'mimika check' reports it, not only the editor
