@@ -56,7 +56,7 @@ How to read it: the classifier judges the artist's shapes too, so the row to com
 each head's neutral column is that head's baseline. On a bald, untextured head it recognises joy and sadness on the
 artist's shapes and anger only weakly; surprise, fear and disgust, which in photographs come with wrinkles and a
 tense face, it does not recognise there, the artist's or ours. It is sensitive to small changes (joy on ICT's hand
-rig at intensities 0.8-1.1 reads 0.27-0.60), so a difference of a few hundredths means nothing; the field-by-field
+rig at intensities 0.9-1.1 reads 0.68-0.80), so a difference of a few hundredths means nothing; the field-by-field
 comparison with the artist's shapes is docs/fidelity.md. The Lee Perry-Smith scan has its eyes closed and its own
 neutral shading in the texture, which moves no muscle can change. The auto-rigged heads' cameras frame the
 face closer than the hand scenes' (the rig aims them at the face), so their neutral baselines differ.

@@ -265,7 +265,7 @@ needed a new kind, and every AU lost the creases its muscles' rims drew:
   field, moves cancelling), which was not kept. Joy, which fires AU6 at 1.0, went from 0.920 to 0.924 (ratio 1.01
   to 1.06).
 - `AU12` (lip corner puller, 0.918/0.915 before; 0.928/0.925 with these pads, ratio 1.15/1.16; the zygomatic's
-  smooth edge below took it to 0.939/0.937). The zygomatic moved the
+  smooth edge below took it to 0.939/0.937, the smile's shape after it to 0.959/0.957). The zygomatic moved the
   corner as far as mouthSmile does but left the midline where it was: at both sides' AU12 the upper lip centre
   rose 0.20 cm and the lower 0.00, where the artist's smile carries the whole mouth up into a curve (0.35 and
   0.40 cm, and the chin with it). AU12 now adds `lip_lift_R/L` (kind `pads`, three per side, L the mirror of R,
@@ -278,6 +278,19 @@ needed a new kind, and every AU lost the creases its muscles' rims drew:
   their lifts raised: the lips' 0.6 mm gap at rest keeps 0.24 mm at AU12, joy's opening is 0.39 cm. The lip
   centres now rise 0.39 and 0.34 cm (111 % and 85 % of the artist's), the corner (−0.76, 1.01, −0.77) against
   (−0.71, 1.05, −0.91), as before; the auto-rigged ICT gets 0.924/0.922 (ratio 1.24/1.23).
+- The smile's shape (AU12 0.939/0.937 → 0.959/0.957, ratio 1.09 → 1.03; joy 0.937 → 0.951). With the creases
+  gone (below) the field matched mouthSmile in each region at the scale of its motion (lips 0.985, the fold 0.987),
+  but not at the scale shading shows: in the band between the field and its 20-step umbrella smoothing, our cheek
+  had cosine −0.10 with the artist's and 0.33 of its amplitude, the fold 0.51 of it. The artist's smile pushes the
+  cheek lateral to the nasolabial line up, out and forward into a round, deepens the fold down to the lip corner
+  and curves the lip line up. AU12 now adds `smile_pads_R/L` (kind `pads`, 12 per side, radii 0.8–2.5 cm, no
+  spread: it blurred the fold), placed from the cheek, nostril, lip corner and lip centre landmarks: centres
+  chosen greedily among skin points within 3.5 cm of them, moves by ridge least squares (λ 1e-3) against
+  mouthSmile minus the rest of AU12, on a target that weighs the band's normal part 8× and the lips, fold and
+  cheek 3×. The band's cosine went to 0.80 (cheek 0.95, fold 0.95, lips 0.80), and an expression classifier reads
+  the baked joy 0.91 happy (0.64 before; the artist's 0.98). The lips still do not touch at AU12 (the inner
+  gaps 0.035 / 0.064 / 0.035 cm, the artist's 0.051 / 0.083 / 0.051). A 16-pad fit matched the field a little
+  better (0.961) but read worse, so 12 were kept. The auto-rigged ICT gets 0.955/0.953 (ratio 1.07/1.08).
 - `AU26` (jaw drop, 0.966 before; now 0.971, ratio 0.92). The lip corners dropped 0.63 times as far as the lower
   lip (2.10 against 3.31 cm), the artist's 0.37 times (1.31 against 3.51): the modiolus holds the corner between
   the lips, so jawOpen opens an oval and dips the upper lip beside the corners (0.7–0.8 cm). `lips_part`'s `soft`

@@ -68,19 +68,12 @@ zones:
     rate: 0.6
 
 # --- muscles, action units and expressions (issue 4) ---
-# The standard rig (python -m game.rig.standard --scale 1 --lids skin --eyes 'eye_R;eye_L'
-# --jaw-rigid mouth --alias jaw_hinge=jaw_pivot_R),
-# tuned on ICT-FaceKit and placed by this head's landmarks, then hand-tuned for this head as
-# tests/scenes/makehuman.yaml was: corrugator attached on the bone below the glabella with procerus stronger;
-# zygomatic_major with a longer falloff; 'edge: smooth' on the lower-face linear muscles so their cones leave no
-# shading seam; less lower-lid overshoot; jaw blend [-0.7, 3]. The nose wrinkler and upper-lip raiser are the
-# standard rig's as `mimika rig` calibrates them for this head (see their comment below).
-# 'spread' (cm) as in the standard rig carries each pull along the skin past the cone's edge, so the forehead
-# and glabella fold smoothly in surprise and anger; strengths raised so each muscle's reach stays as it was.
-# The outer frontalis (1 cm, was 0.5: its sheet's outline drew a ridge above the brow) and the lower lids (1 cm:
-# their weight's fall drew an arc under the eye) spread further as in the standard rig; the frontalis' strength
-# and the lids' overshoot solved (brentq) so the outer brow and the lower lid's margin travel as far as before.
-# The zygomatic major keeps no spread (its edge was already smooth; 0.5-1 cm left its line at the nose wing).
+# Exactly what `mimika rig data/head/head.obj --landmarks data/head/landmarks.yaml` writes for this head: the
+# standard rig (game/rig/standard.py, tuned against ICT-FaceKit's artist shapes), placed by the head's own
+# landmarks and calibrated to its size as every rigged head is (docs/rigging.md); tests/test_rig.py checks that
+# it still is. Change the rig there and paste its output here, not hand-edits: the hand-tuned muscles this
+# section held before overshot the artist's brow lowerer, cheek raiser and lid tightener about twice
+# (python -m benchmarks.landmark_motion: 14 of 32 action units within the goals, now 23).
 action_units: facs.yaml
 expressions: facs.yaml
 muscles:
@@ -88,63 +81,62 @@ muscles:
     type: sheet
     spread: 1.5
     fibres: 4
-    attachments: [{at: forehead_center, offset: [-0.79, 1.5667, 1.0105]}, {at: forehead_center, offset: [-5.51, 1.9767, -0.2795]}]
-    insertions: [{at: brow_R_inner, offset: [-0.6427, -0.2717, 1.8934]}, {at: brow_R_inner, offset: [-3.4327, 1.3583, 0.4534]}]
-    angle: 31.88
+    attachments: [{at: forehead_center, offset: [-0.62, 4.23, 0.95]}, {at: forehead_center, offset: [-6.51, 3.3, 0.47]}]
+    insertions: [{at: brow_R_inner, offset: [-0.38, 0.11, 3.26]}, {at: brow_R_inner, offset: [-3.84, 1.82, 0.85]}]
+    angle: 27.79
     falloff_start: 1
     falloff_end: 1.4
-    strength: 0.2589
+    strength: 0.3842
     slide: true
   - name: frontalis_inner_L
     type: sheet
     spread: 1.5
     fibres: 4
-    attachments: [{at: forehead_center, offset: [0.79, 1.5667, 1.0105]}, {at: forehead_center, offset: [5.51, 1.9767, -0.2795]}]
-    insertions: [{at: brow_L_inner, offset: [0.6427, -0.2717, 1.8934]}, {at: brow_L_inner, offset: [3.4327, 1.3583, 0.4534]}]
-    angle: 31.88
+    attachments: [{at: forehead_center, offset: [0.62, 4.23, 0.95]}, {at: forehead_center, offset: [6.51, 3.3, 0.47]}]
+    insertions: [{at: brow_L_inner, offset: [0.38, 0.11, 3.26]}, {at: brow_L_inner, offset: [3.84, 1.82, 0.85]}]
+    angle: 27.79
     falloff_start: 1
     falloff_end: 1.4
-    strength: 0.2589
+    strength: 0.3776
     slide: true
   - name: frontalis_outer_R
     type: sheet
     spread: 1
     fibres: 4
-    attachments: [{at: forehead_center, offset: [-3.04, 2.5667, -1.3795]}, {at: forehead_center, offset: [-7.92, 1.2367, -3.3695]}]
-    insertions: [{at: brow_R_mid, offset: [-0.5998, 0.151, 1.3497]}, {at: brow_R_outer, offset: [0.9364, 0.8495, 2.0263]}]
+    attachments: [{at: forehead_center, offset: [-3.04, 2.98, -1.61]}, {at: forehead_center, offset: [-7.92, 1.65, -3.6]}]
+    insertions: [{at: brow_R_mid, offset: [-0.64, 0.19, 1.32]}, {at: brow_R_outer, offset: [0.77, 0.33, 1.12]}]
     angle: 34.01
     falloff_start: 1
     falloff_end: 1.25
-    strength: 0.1974
+    strength: 0.1824
     slide: true
   - name: frontalis_outer_L
     type: sheet
     spread: 1
     fibres: 4
-    attachments: [{at: forehead_center, offset: [3.04, 2.5667, -1.3795]}, {at: forehead_center, offset: [7.92, 1.2367, -3.3695]}]
-    insertions: [{at: brow_L_mid, offset: [0.5998, 0.151, 1.3497]}, {at: brow_L_outer, offset: [-0.9364, 0.8495, 2.0263]}]
+    attachments: [{at: forehead_center, offset: [3.04, 2.98, -1.61]}, {at: forehead_center, offset: [7.92, 1.65, -3.6]}]
+    insertions: [{at: brow_L_mid, offset: [0.64, 0.19, 1.32]}, {at: brow_L_outer, offset: [-0.77, 0.33, 1.12]}]
     angle: 34.01
     falloff_start: 1
     falloff_end: 1.25
-    strength: 0.1974
+    strength: 0.1821
     slide: true
   - name: corrugator_R
     type: linear
     spread: 1.5
-    attachment: {at: glabella, offset: [-0.8, -0.7, -0.6]}
-    insertion: {at: brow_R_mid, offset: [0.0402, 0.261, 0.0297]}
-    angle: 60
-    strength: 0.6888
+    attachment: {at: glabella, offset: [4.32, -6.8, 7.24]}
+    insertion: {at: brow_R_mid, offset: [-3.07, 0.51, 7.73]}
+    angle: 43.35
+    strength: 0.2398
     slide: true
   - name: corrugator_L
     type: linear
     spread: 1.5
-    attachment: {at: glabella, offset: [0.8, -0.7, -0.6]}
-    insertion: {at: brow_L_mid, offset: [-0.0402, 0.261, 0.0297]}
-    angle: 60
-    strength: 0.6888
+    attachment: {at: glabella, offset: [-4.32, -6.8, 7.24]}
+    insertion: {at: brow_L_mid, offset: [3.07, 0.51, 7.73]}
+    angle: 43.35
+    strength: 0.2413
     slide: true
-  # AU4's brow tissue as the standard rig places it (game/rig/standard.py), not tuned for this head
   - name: brow_pads_R
     type: pads
     pads:
@@ -186,30 +178,29 @@ muscles:
   - name: orbicularis_oculi_R
     type: sphincter
     spread: 0.5
-    center: {at: eye_R_center, offset: [-1.93, 0.07, -0.25]}
-    width: 8.9
-    height: 22.09
-    depth: 4.46
+    center: {at: eye_R_center, offset: [-2.06, -0.02, -0.05]}
+    width: 6.8
+    height: 21.25
+    depth: 5.05
     inner: 0
-    strength: 0.4661
-    protrude: 0.3626
-    sector: [148.84, 335.51]
-    sideways: 0.05
+    strength: 0.3563
+    protrude: 0.3239
+    sector: [149.15, 342.73]
+    sideways: 0.02
     profile: smooth
   - name: orbicularis_oculi_L
     type: sphincter
     spread: 0.5
-    center: {at: eye_L_center, offset: [1.93, 0.07, -0.25]}
-    width: 8.9
-    height: 22.09
-    depth: 4.46
+    center: {at: eye_L_center, offset: [2.06, -0.02, -0.05]}
+    width: 6.8
+    height: 21.25
+    depth: 5.05
     inner: 0
-    strength: 0.4661
-    protrude: 0.3626
-    sector: [-155.51, 31.16]
-    sideways: 0.05
+    strength: 0.3535
+    protrude: 0.3213
+    sector: [-162.73, 30.85]
+    sideways: 0.02
     profile: smooth
-  # AU6's cheek pads as the standard rig places them (game/rig/standard.py), not tuned for this head
   - name: cheek_pads_R
     type: pads
     spread: 1
@@ -224,78 +215,77 @@ muscles:
       - {center: {at: lip_corner_L, offset: [0.79, 1.13, 1.38]}, radius: 3.52, move: [0.198, 0.144, -0.297]}
       - {center: {at: eye_L_center, offset: [3.67, -1.67, -8.43]}, radius: 7.01, move: [-0.003, -0.096, -0.025]}
       - {center: {at: zygomatic_origin_L, offset: [2.02, -5.33, -3.21]}, radius: 7, move: [0.085, -0.062, 0.252]}
-  # nose wrinkler and upper-lip raiser as `mimika rig` places them on this head (game/rig/standard.py,
-  # calibrated): the hand-placed pair moved the nose and upper lip in another direction than ICT's artist
-  # shapes (AU9 cosine 0.29, AU10 0.26x as far at the landmarks; python -m benchmarks.landmark_motion)
   - name: levator_nasi_R
     type: linear
-    spread: 1.5036
-    attachment: {at: eye_R_inner, offset: [-0.0301, 5.7838, 3.2678]}
-    insertion: {at: nostril_R, offset: [-3.0172, 0.6516, 1.0726]}
+    spread: 1.5
+    attachment: {at: eye_R_inner, offset: [-0.03, 5.77, 3.26]}
+    insertion: {at: nostril_R, offset: [-3.01, 0.65, 1.07]}
     angle: 29.29
-    strength: 0.1367
+    strength: 0.1334
     slide: true
   - name: levator_nasi_L
     type: linear
-    spread: 1.5036
-    attachment: {at: eye_L_inner, offset: [0.0301, 5.7838, 3.2678]}
-    insertion: {at: nostril_L, offset: [3.0172, 0.6516, 1.0726]}
+    spread: 1.5
+    attachment: {at: eye_L_inner, offset: [0.03, 5.77, 3.26]}
+    insertion: {at: nostril_L, offset: [3.01, 0.65, 1.07]}
     angle: 29.29
-    strength: 0.1351
+    strength: 0.1345
     slide: true
   - name: levator_labii_R
     type: linear
-    spread: 1.0024
-    attachment: {at: eye_R_center, offset: [0, -1.1026, 1.3031]}
-    insertion: {at: upper_lip_center, offset: [-2.0148, 0.3709, -0.7718]}
+    spread: 1
+    attachment: {at: eye_R_center, offset: [0, -1.1, 1.3]}
+    insertion: {at: upper_lip_center, offset: [-2.01, 0.37, -0.77]}
     angle: 24.5
-    falloff_start: 4.8817
-    falloff_end: 6.7762
-    strength: 0.1683
+    falloff_start: 4.87
+    falloff_end: 6.76
+    strength: 0.1665
     slide: true
   - name: levator_labii_L
     type: linear
-    spread: 1.0024
-    attachment: {at: eye_L_center, offset: [0, -1.1026, 1.3031]}
-    insertion: {at: upper_lip_center, offset: [2.0148, 0.3709, -0.7718]}
+    spread: 1
+    attachment: {at: eye_L_center, offset: [0, -1.1, 1.3]}
+    insertion: {at: upper_lip_center, offset: [2.01, 0.37, -0.77]}
     angle: 24.5
-    falloff_start: 4.8817
-    falloff_end: 6.7762
-    strength: 0.1738
+    falloff_start: 4.87
+    falloff_end: 6.76
+    strength: 0.1731
     slide: true
   - name: zygomatic_minor_R
     type: linear
     spread: 1
-    attachment: {at: cheekbone_R, offset: [-0.2889, 0.7215, -0.738]}
+    attachment: {at: cheekbone_R, offset: [0, 0, -0.5]}
     insertion: {at: upper_lip_center, offset: [-1.7, -0.3, -0.5]}
     angle: 25
-    strength: 0.1646
+    strength: 0.1076
     slide: true
-    edge: smooth
   - name: zygomatic_minor_L
     type: linear
     spread: 1
-    attachment: {at: cheekbone_L, offset: [0.2889, 0.7215, -0.738]}
+    attachment: {at: cheekbone_L, offset: [0, 0, -0.5]}
     insertion: {at: upper_lip_center, offset: [1.7, -0.3, -0.5]}
     angle: 25
-    strength: 0.1646
+    strength: 0.1067
     slide: true
-    edge: smooth
   - name: zygomatic_major_R
     type: linear
-    attachment: {at: zygomatic_origin_R, offset: [-1.9025, 3.4033, -3.3815]}
-    insertion: {at: lip_corner_R, offset: [-0.707, 0.3924, -1.402]}
-    angle: 26.1
-    strength: 0.19
-    falloff_end: 13
+    spread: 0.5
+    attachment: {at: zygomatic_origin_R, offset: [-1.86, 2.19, -3.25]}
+    insertion: {at: lip_corner_R, offset: [-0.71, 0.49, -1.39]}
+    angle: 23.44
+    falloff_start: 8.84
+    falloff_end: 11.48
+    strength: 0.1772
     edge: smooth
   - name: zygomatic_major_L
     type: linear
-    attachment: {at: zygomatic_origin_L, offset: [1.9025, 3.4033, -3.3815]}
-    insertion: {at: lip_corner_L, offset: [0.707, 0.3924, -1.402]}
-    angle: 26.1
-    strength: 0.19
-    falloff_end: 13
+    spread: 0.5
+    attachment: {at: zygomatic_origin_L, offset: [1.86, 2.19, -3.25]}
+    insertion: {at: lip_corner_L, offset: [0.71, 0.49, -1.39]}
+    angle: 23.44
+    falloff_start: 8.84
+    falloff_end: 11.48
+    strength: 0.1775
     edge: smooth
   - name: lip_lift_R
     type: pads
@@ -311,73 +301,97 @@ muscles:
       - {center: {at: upper_lip_center, offset: [0.4, -0.42, -0.24]}, radius: 2, move: [-0.385, -0.015, 0.017]}
       - {center: {at: lower_lip_center, offset: [0.4, -1.6, -0.3]}, radius: 3, move: [-0.045, 0.45, -0.131]}
       - {center: {at: upper_lip_center, offset: [0.3, -0.45, 0]}, radius: 1.5, move: [0.163, 0.3, -0.135]}
+  - name: smile_pads_R
+    type: pads
+    pads:
+      - {center: {at: cheek_R, offset: [-0.46, 2.38, -0.35]}, radius: 2.5, move: [-0.217, 0.405, 0.105]}
+      - {center: {at: cheek_R, offset: [-2.17, 1.54, -1.71]}, radius: 2.5, move: [-0.265, 0.372, 0.148]}
+      - {center: {at: cheek_R, offset: [-1.95, -0.91, -2.31]}, radius: 2.5, move: [-0.493, 0.373, -0.031]}
+      - {center: {at: cheek_R, offset: [0.3, 1.03, 0.15]}, radius: 1.8, move: [-0.122, 0.188, 0.089]}
+      - {center: {at: cheek_R, offset: [-1.16, 0.44, -0.81]}, radius: 2.5, move: [-0.131, -0.088, 0.348]}
+      - {center: {at: cheek_R, offset: [-0.66, -0.66, -0.57]}, radius: 2.5, move: [-0.021, -0.152, 0.261]}
+      - {center: {at: nostril_R, offset: [-0.53, 0.7, 0.3]}, radius: 2.5, move: [-0.144, 0.139, -0.07]}
+      - {center: {at: lip_corner_R, offset: [0.24, -0.24, 0.15]}, radius: 2.5, move: [0.128, -0.049, -0.071]}
+      - {center: {at: lip_corner_R, offset: [-1.61, -1.14, -1.36]}, radius: 2.5, move: [0.138, -0.271, 0.249]}
+      - {center: {at: lower_lip_center, offset: [-1.07, 1, -0.51]}, radius: 1.8, move: [-0.039, -0.151, 0.163]}
+      - {center: {at: upper_lip_center, offset: [0.18, -0.36, -1.01]}, radius: 2.5, move: [0.045, 0.054, -0.049]}
+      - {center: {at: upper_lip_center, offset: [-1.03, -0.13, -0.23]}, radius: 1.2, move: [-0.221, 0.037, -0.116]}
+  - name: smile_pads_L
+    type: pads
+    pads:
+      - {center: {at: cheek_L, offset: [0.46, 2.38, -0.35]}, radius: 2.5, move: [0.217, 0.405, 0.105]}
+      - {center: {at: cheek_L, offset: [2.17, 1.54, -1.71]}, radius: 2.5, move: [0.265, 0.372, 0.148]}
+      - {center: {at: cheek_L, offset: [1.95, -0.91, -2.31]}, radius: 2.5, move: [0.493, 0.373, -0.031]}
+      - {center: {at: cheek_L, offset: [-0.3, 1.03, 0.15]}, radius: 1.8, move: [0.122, 0.188, 0.089]}
+      - {center: {at: cheek_L, offset: [1.16, 0.44, -0.81]}, radius: 2.5, move: [0.131, -0.088, 0.348]}
+      - {center: {at: cheek_L, offset: [0.66, -0.66, -0.57]}, radius: 2.5, move: [0.021, -0.152, 0.261]}
+      - {center: {at: nostril_L, offset: [0.53, 0.7, 0.3]}, radius: 2.5, move: [0.144, 0.139, -0.07]}
+      - {center: {at: lip_corner_L, offset: [-0.24, -0.24, 0.15]}, radius: 2.5, move: [-0.128, -0.049, -0.071]}
+      - {center: {at: lip_corner_L, offset: [1.61, -1.14, -1.36]}, radius: 2.5, move: [-0.138, -0.271, 0.249]}
+      - {center: {at: lower_lip_center, offset: [1.07, 1, -0.51]}, radius: 1.8, move: [0.039, -0.151, 0.163]}
+      - {center: {at: upper_lip_center, offset: [-0.18, -0.36, -1.01]}, radius: 2.5, move: [-0.045, 0.054, -0.049]}
+      - {center: {at: upper_lip_center, offset: [1.03, -0.13, -0.23]}, radius: 1.2, move: [0.221, 0.037, -0.116]}
   - name: buccinator_R
     type: linear
     spread: 0.5
-    attachment: {at: lip_corner_R, offset: [-0.807, 1.9424, -3.492]}
-    insertion: {at: lip_corner_R, offset: [-0.037, -0.7176, -0.192]}
+    attachment: {at: lip_corner_R, offset: [-0.81, 2.04, -3.48]}
+    insertion: {at: lip_corner_R, offset: [-0.04, -0.62, -0.18]}
     angle: 24.97
-    strength: 0.2102
-    edge: smooth
+    strength: 0.2166
   - name: buccinator_L
     type: linear
     spread: 0.5
-    attachment: {at: lip_corner_L, offset: [0.807, 1.9424, -3.492]}
-    insertion: {at: lip_corner_L, offset: [0.037, -0.7176, -0.192]}
+    attachment: {at: lip_corner_L, offset: [0.81, 2.04, -3.48]}
+    insertion: {at: lip_corner_L, offset: [0.04, -0.62, -0.18]}
     angle: 24.97
-    strength: 0.2102
-    edge: smooth
+    strength: 0.2173
   - name: risorius_R
     type: linear
-    attachment: {at: lip_corner_R, offset: [-5.197, -1.4876, -4.502]}
-    insertion: {at: lip_corner_R, offset: [-0.297, -0.2676, -0.872]}
+    attachment: {at: lip_corner_R, offset: [-5.2, -1.39, -4.49]}
+    insertion: {at: lip_corner_R, offset: [-0.3, -0.17, -0.86]}
     angle: 19.9
-    strength: 0.14
-    edge: smooth
+    strength: 0.1511
   - name: risorius_L
     type: linear
-    attachment: {at: lip_corner_L, offset: [5.197, -1.4876, -4.502]}
-    insertion: {at: lip_corner_L, offset: [0.297, -0.2676, -0.872]}
+    attachment: {at: lip_corner_L, offset: [5.2, -1.39, -4.49]}
+    insertion: {at: lip_corner_L, offset: [0.3, -0.17, -0.86]}
     angle: 19.9
-    strength: 0.14
-    edge: smooth
+    strength: 0.1511
   - name: depressor_anguli_R
     type: linear
     spread: 1.5
-    attachment: {at: chin, offset: [-5.3, -1.5251, -1.8308]}
-    insertion: {at: lip_corner_R, offset: [-0.587, -0.0976, -0.262]}
-    angle: 16.27
-    strength: 0.1213
+    attachment: {at: chin, offset: [-5.14, -2.7, -3.23]}
+    insertion: {at: lip_corner_R, offset: [-0.6, -0.38, -0.61]}
+    angle: 16.45
+    strength: 0.1016
     slide: true
-    edge: smooth
   - name: depressor_anguli_L
     type: linear
     spread: 1.5
-    attachment: {at: chin, offset: [5.3, -1.5251, -1.8308]}
-    insertion: {at: lip_corner_L, offset: [0.587, -0.0976, -0.262]}
-    angle: 16.27
-    strength: 0.1213
+    attachment: {at: chin, offset: [5.14, -2.7, -3.23]}
+    insertion: {at: lip_corner_L, offset: [0.6, -0.38, -0.61]}
+    angle: 16.45
+    strength: 0.1015
     slide: true
-    edge: smooth
   - name: depressor_labii_R
     type: linear
     spread: 1
-    attachment: {at: chin, offset: [-1.79, -1.1351, -2.0608]}
+    attachment: {at: chin, offset: [-1.79, -1.78, -2.47]}
     insertion: {at: lower_lip_center, offset: [-0.86, 0.07, -0.34]}
     angle: 23.85
     falloff_start: 3.64
     falloff_end: 7.32
-    strength: 0.2531
+    strength: 0.1864
     slide: true
   - name: depressor_labii_L
     type: linear
     spread: 1
-    attachment: {at: chin, offset: [1.79, -1.1351, -2.0608]}
+    attachment: {at: chin, offset: [1.79, -1.78, -2.47]}
     insertion: {at: lower_lip_center, offset: [0.86, 0.07, -0.34]}
     angle: 23.85
     falloff_start: 3.64
     falloff_end: 7.32
-    strength: 0.2531
+    strength: 0.1843
     slide: true
   - name: lid_upper_R
     type: eyelid
@@ -386,22 +400,26 @@ muscles:
     closed_at: {at: lid_R_lower, offset: [0, 0.1, 0]}
     radius: eye_radius
     range: [-0.6, 1]
-    margin: 32.25
-    hold: 10.91
-    reach: 17.16
-    shell: 2.0  # the visible upper lid lies 1.1-1.6 radii from the eye centre: 1.39 left it behind
+    overshoot: 1.14
+    margin: 45.45
+    hold: 0.06
+    reach: 24.52
+    shell: 2.1
+    width: 2.6
     objects: [skin]
   - name: lid_upper_L
     type: eyelid
     center: eye_L_center
     lid: lid_L_upper
-    closed_at: {at: lid_L_lower, offset: [-0, 0.1, 0]}
+    closed_at: {at: lid_L_lower, offset: [0, 0.1, 0]}
     radius: eye_radius
     range: [-0.6, 1]
-    margin: 32.25
-    hold: 10.91
-    reach: 17.16
-    shell: 2.0  # the visible upper lid lies 1.1-1.6 radii from the eye centre: 1.39 left it behind
+    overshoot: 1.14
+    margin: 45.45
+    hold: 0.06
+    reach: 24.52
+    shell: 2.1
+    width: 2.6
     objects: [skin]
   - name: lid_lower_R
     type: eyelid
@@ -410,7 +428,7 @@ muscles:
     lid: lid_R_lower
     closed_at: {at: lid_R_upper, offset: [0, -0.1, 0]}
     radius: eye_radius
-    overshoot: 1.016
+    overshoot: 0.5
     margin: 40
     hold: 0.15
     reach: 120
@@ -423,9 +441,9 @@ muscles:
     spread: 1
     center: eye_L_center
     lid: lid_L_lower
-    closed_at: {at: lid_L_upper, offset: [-0, -0.1, 0]}
+    closed_at: {at: lid_L_upper, offset: [0, -0.1, 0]}
     radius: eye_radius
-    overshoot: 1.016
+    overshoot: 0.5
     margin: 40
     hold: 0.15
     reach: 120
@@ -436,63 +454,65 @@ muscles:
   - name: procerus
     type: linear
     spread: 1.5
-    attachment: {at: nose_bridge, offset: [0, -2.9326, 1.0136]}
+    attachment: {at: nose_bridge, offset: [0, -1.2, 0.2]}
     insertion: {at: glabella, offset: [0, 0.8, 0]}
     angle: 35
-    strength: 0.6374
+    strength: 0.2319
     slide: true
   - name: mentalis
     type: sphincter
     spread: 1
     center: mouth_center
-    width: 12
-    height: 11.97
-    depth: 6
+    width: 12.72
+    height: 12.86
+    depth: 3.44
     inner: 0
-    strength: 1.0798
-    protrude: 0.6839
-    sector: [180, 360]
+    strength: 0.72
+    protrude: 0.67
+    sector: [179.04, 360.99]
     sideways: 0
     profile: smooth
   - name: orbicularis_oris
     type: sphincter
     spread: 0.5
     center: mouth_center
-    width: 6.6
-    height: 4.6
-    depth: 3
-    inner: 0.55
-    strength: 0.246
-    protrude: 0.1677
+    width: 8.31
+    height: 2.3
+    depth: 2.29
+    inner: 0.44
+    strength: 0.2914
+    protrude: 0.418
   - name: lips_pucker
     type: sphincter
     spread: 0.5
     center: mouth_center
-    width: 12
-    height: 5.07
-    depth: 3
-    inner: -0
-    strength: 0.1533
-    protrude: 1.8298
+    width: 18.31
+    height: 5.49
+    depth: 4.73
+    inner: 0
+    strength: 0.1523
+    protrude: 0.8429
   - name: jaw
     type: jaw
-    pivot: {at: jaw_pivot_R, offset: [0, 3.1, 0.3]}
+    pivot: jaw_hinge
     mouth: mouth_center
-    angle: 25
-    blend: [-0.7, 3]
-    fade: [40, 75]
-    rigid: [mouth]
+    angle: 36
+    blend: [-1, 12]
+    fade: [30, 70]
   - name: lips_part
     type: lip_part
-    pivot: {at: jaw_pivot_R, offset: [0, 3.1, 0.3]}
+    pivot: jaw_hinge
     mouth: mouth_center
-    angle: 25
-    blend: [-0.7, 3]
-    fade: [40, 75]
+    angle: 36
+    blend: [-1, 12]
+    fade: [30, 70]
     upper: upper_lip_center
     lower: lower_lip_center
-    corner: {at: lip_corner_R, offset: [0.003, -0.0976, -0.012]}
-    soft: 0.8  # the corners held between the lips as the jaw drops (game/rig/standard.py)
+    corner: lip_corner_R
+    soft: 0.8
+    reach: 1.6
+    rigid: [mouth]
+    split: 6.5
   - name: gaze_yaw_R
     type: gaze
     objects: [eye_R]
@@ -517,5 +537,5 @@ muscles:
     objects: [eye_L]
     center: eye_L_center
     angle: 25
-    axis: [-1, -0, -0]
+    axis: [-1, 0, 0]
     range: [-1, 1]

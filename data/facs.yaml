@@ -47,9 +47,10 @@ action_units:
     L: {zygomatic_minor_L: 1.0}
   AU12:
     name: lip corner puller
-    # the zygomatic lifts the corner, lip_lift the lips and chin with it (ICT's mouthSmile curves the whole mouth)
-    R: {zygomatic_major_R: 1.0, lip_lift_R: 1.0}
-    L: {zygomatic_major_L: 1.0, lip_lift_L: 1.0}
+    # the zygomatic lifts the corner, lip_lift the lips and chin with it (ICT's mouthSmile curves the whole mouth),
+    # smile_pads the cheek's round over the nasolabial fold (game/rig/standard.py)
+    R: {zygomatic_major_R: 1.0, lip_lift_R: 1.0, smile_pads_R: 1.0}
+    L: {zygomatic_major_L: 1.0, lip_lift_L: 1.0, smile_pads_L: 1.0}
   AU14:
     name: dimpler
     R: {buccinator_R: 1.0}

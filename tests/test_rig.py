@@ -259,6 +259,21 @@ def test_the_template_rigged_as_a_new_head_finds_its_own_landmarks(tmp_path):
     assert max(errors.values()) < 0.03, errors
 
 
+def test_the_bundled_scene_s_muscles_are_what_the_rig_writes_for_its_head(tmp_path):
+    """data/default.yaml's muscles are the standard rig as `mimika rig` calibrates it for the bundled head, from
+    the head's own landmarks: a change to the rig that is not pasted there fails here."""
+    head = ROOT / "data" / "head"
+    result = mimika("rig", str(head / "head.obj"), "--landmarks", str(head / "landmarks.yaml"), "--out",
+                    str(tmp_path / "bundled.yaml"), cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+
+    def muscles(path: Path) -> str:
+        text = path.read_text()
+        return text[text.index("\nmuscles:\n"):]
+
+    assert muscles(ROOT / "data" / "default.yaml") == muscles(tmp_path / "bundled.yaml")
+
+
 def test_a_head_turned_off_its_axes_is_straightened(tmp_path):
     """ICT-FaceKit turned 10° about up and moved: the turn is found from the head's symmetry, and the landmarks
     are as good as on the straight head (the scan of a real person is rarely aligned with the OBJ's axes)."""

@@ -131,6 +131,38 @@ SIDED: list[Spec] = [
         # the upper lip's red down to where the lips touch: lifted and drawn back
         {"center": at("upper_lip_center", -0.3, -0.45, 0.0), "radius": 1.5, "move": [-0.163, 0.3, -0.135]},
     ]},
+    # AU12's soft tissue (engine/deform/kinds/pads.py): the muscles and lip_lift match mouthSmile's field (AU12R
+    # cosine 0.939) but not its shape: the normal part of the field's band between 0 and 20 umbrella smoothings
+    # (what shading shows; the classifier read the artist's band as joy, docs/expression-reading.md) had cosine
+    # 0.35 over the face, the nasolabial fold half as deep, and the cheek lateral to it not bulging at all (-0.10).
+    # Here the cheek mass the zygomatic pushes up and out over the fold, the fold's lip side held back, and the
+    # lips' red rounded. Fitted on the hand ICT rig: centres greedily (group matching pursuit) among 160 skin
+    # vertices within 3.5 cm of the mouth, nose wing and cheek landmarks, radius 0.8/1.2/1.8/2.5 cm, 12 picked and
+    # written as offsets from the nearest landmark; moves by ridge least squares (lambda 1e-3) against
+    # mouthSmile_R minus AU12R's muscles, on the displacement plus 8x that band's normal part, lips, fold and cheek
+    # weighted 3x. AU12R 0.939 -> 0.959 (ratio 1.09 -> 1.03); the band's cosine 0.35 -> 0.80 (fold 0.86 -> 0.95,
+    # cheek -0.10 -> 0.95); the classifier's joy, mean over intensities 0.9-1.1, 0.52 -> 0.73 live and 0.64 -> 0.91
+    # baked (auto rig 0.72 -> 0.88, 0.50 -> 0.91). 16 pads fitted the lower lip's sides too (AU12R 0.961) but read
+    # worse (0.61 live, 0.88 baked). No spread: it would blur the fold. Not calibrated (no REACH_CM entry): moves
+    # scale with the head
+    {"name": "smile_pads_R", "type": "pads", "pads": [
+        # the cheek lateral to the fold: pushed up, out and forward into the round of the smile
+        {"center": at("cheek_R", -0.46, 2.38, -0.35), "radius": 2.5, "move": [-0.217, 0.405, 0.105]},
+        {"center": at("cheek_R", -2.17, 1.54, -1.71), "radius": 2.5, "move": [-0.265, 0.372, 0.148]},
+        {"center": at("cheek_R", -1.95, -0.91, -2.31), "radius": 2.5, "move": [-0.493, 0.373, -0.031]},
+        {"center": at("cheek_R", 0.3, 1.03, 0.15), "radius": 1.8, "move": [-0.122, 0.188, 0.089]},
+        {"center": at("cheek_R", -1.16, 0.44, -0.81), "radius": 2.5, "move": [-0.131, -0.088, 0.348]},
+        {"center": at("cheek_R", -0.66, -0.66, -0.57), "radius": 2.5, "move": [-0.021, -0.152, 0.261]},
+        # the nose wing and the fold's upper end: up and back, so the fold deepens beside it
+        {"center": at("nostril_R", -0.53, 0.7, 0.3), "radius": 2.5, "move": [-0.144, 0.139, -0.07]},
+        # around and below the lip corner: the corner's tissue toward the midline, the skin below it forward
+        {"center": at("lip_corner_R", 0.24, -0.24, 0.15), "radius": 2.5, "move": [0.128, -0.049, -0.071]},
+        {"center": at("lip_corner_R", -1.61, -1.14, -1.36), "radius": 2.5, "move": [0.138, -0.271, 0.249]},
+        # the lips' red: the lower lip rolled forward, the upper one beside the philtrum drawn back and out
+        {"center": at("lower_lip_center", -1.07, 1.0, -0.51), "radius": 1.8, "move": [-0.039, -0.151, 0.163]},
+        {"center": at("upper_lip_center", 0.18, -0.36, -1.01), "radius": 2.5, "move": [0.045, 0.054, -0.049]},
+        {"center": at("upper_lip_center", -1.03, -0.13, -0.23), "radius": 1.2, "move": [-0.221, 0.037, -0.116]},
+    ]},
     {"name": "buccinator_R", "type": "linear", "spread": 0.5,
      "attachment": at("lip_corner_R", -0.81, 2.04, -3.48),
      "insertion": at("lip_corner_R", -0.04, -0.62, -0.18), "angle": 24.97, "strength": 0.233},

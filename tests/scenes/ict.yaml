@@ -304,6 +304,36 @@ muscles:
       - {center: {at: upper_lip_center, offset: [0.4, -0.42, -0.24]}, radius: 2, move: [-0.385, -0.015, 0.017]}
       - {center: {at: lower_lip_center, offset: [0.4, -1.6, -0.3]}, radius: 3, move: [-0.045, 0.45, -0.131]}
       - {center: {at: upper_lip_center, offset: [0.3, -0.45, 0]}, radius: 1.5, move: [0.163, 0.3, -0.135]}
+  - name: smile_pads_R
+    type: pads
+    pads:
+      - {center: {at: cheek_R, offset: [-0.46, 2.38, -0.35]}, radius: 2.5, move: [-0.217, 0.405, 0.105]}
+      - {center: {at: cheek_R, offset: [-2.17, 1.54, -1.71]}, radius: 2.5, move: [-0.265, 0.372, 0.148]}
+      - {center: {at: cheek_R, offset: [-1.95, -0.91, -2.31]}, radius: 2.5, move: [-0.493, 0.373, -0.031]}
+      - {center: {at: cheek_R, offset: [0.3, 1.03, 0.15]}, radius: 1.8, move: [-0.122, 0.188, 0.089]}
+      - {center: {at: cheek_R, offset: [-1.16, 0.44, -0.81]}, radius: 2.5, move: [-0.131, -0.088, 0.348]}
+      - {center: {at: cheek_R, offset: [-0.66, -0.66, -0.57]}, radius: 2.5, move: [-0.021, -0.152, 0.261]}
+      - {center: {at: nostril_R, offset: [-0.53, 0.7, 0.3]}, radius: 2.5, move: [-0.144, 0.139, -0.07]}
+      - {center: {at: lip_corner_R, offset: [0.24, -0.24, 0.15]}, radius: 2.5, move: [0.128, -0.049, -0.071]}
+      - {center: {at: lip_corner_R, offset: [-1.61, -1.14, -1.36]}, radius: 2.5, move: [0.138, -0.271, 0.249]}
+      - {center: {at: lower_lip_center, offset: [-1.07, 1, -0.51]}, radius: 1.8, move: [-0.039, -0.151, 0.163]}
+      - {center: {at: upper_lip_center, offset: [0.18, -0.36, -1.01]}, radius: 2.5, move: [0.045, 0.054, -0.049]}
+      - {center: {at: upper_lip_center, offset: [-1.03, -0.13, -0.23]}, radius: 1.2, move: [-0.221, 0.037, -0.116]}
+  - name: smile_pads_L
+    type: pads
+    pads:
+      - {center: {at: cheek_L, offset: [0.46, 2.38, -0.35]}, radius: 2.5, move: [0.217, 0.405, 0.105]}
+      - {center: {at: cheek_L, offset: [2.17, 1.54, -1.71]}, radius: 2.5, move: [0.265, 0.372, 0.148]}
+      - {center: {at: cheek_L, offset: [1.95, -0.91, -2.31]}, radius: 2.5, move: [0.493, 0.373, -0.031]}
+      - {center: {at: cheek_L, offset: [-0.3, 1.03, 0.15]}, radius: 1.8, move: [0.122, 0.188, 0.089]}
+      - {center: {at: cheek_L, offset: [1.16, 0.44, -0.81]}, radius: 2.5, move: [0.131, -0.088, 0.348]}
+      - {center: {at: cheek_L, offset: [0.66, -0.66, -0.57]}, radius: 2.5, move: [0.021, -0.152, 0.261]}
+      - {center: {at: nostril_L, offset: [0.53, 0.7, 0.3]}, radius: 2.5, move: [0.144, 0.139, -0.07]}
+      - {center: {at: lip_corner_L, offset: [-0.24, -0.24, 0.15]}, radius: 2.5, move: [-0.128, -0.049, -0.071]}
+      - {center: {at: lip_corner_L, offset: [1.61, -1.14, -1.36]}, radius: 2.5, move: [-0.138, -0.271, 0.249]}
+      - {center: {at: lower_lip_center, offset: [1.07, 1, -0.51]}, radius: 1.8, move: [0.039, -0.151, 0.163]}
+      - {center: {at: upper_lip_center, offset: [-0.18, -0.36, -1.01]}, radius: 2.5, move: [-0.045, 0.054, -0.049]}
+      - {center: {at: upper_lip_center, offset: [1.03, -0.13, -0.23]}, radius: 1.2, move: [0.221, 0.037, -0.116]}
   - name: buccinator_R
     type: linear
     spread: 0.5
