@@ -113,10 +113,10 @@ def test_gpu_matches_numpy_for_pads(tmp_path, gl_window):
     assert np.abs(gpu_n - cpu_n).max() <= 1e-3
 
 
-@pytest.mark.parametrize(("name", "most"), [("cheek_pads", 6), ("brow_pads", 16)])
+@pytest.mark.parametrize(("name", "most"), [("cheek_pads", 6), ("brow_pads", 16), ("smile_pads", 12)])
 def test_the_rig_mirrors_scales_and_turns_its_pads(name, most):
-    """AU6's and AU4's pads in game/rig/standard.py: the left side is the mirror of the right, lengths and moves
-    scale with the head, centres' offsets turn into the OBJ's axes while moves stay in the scene frame."""
+    """AU6's, AU4's and AU12's pads in game/rig/standard.py: the left side is the mirror of the right, lengths and
+    moves scale with the head, centres' offsets turn into the OBJ's axes while moves stay in the scene frame."""
     frame = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]])  # rows right, up, front: +z up
     muscles = {m["name"]: m for m in standard.rig(0.1, {}, False, frame)}
     right, left = muscles[f"{name}_R"], muscles[f"{name}_L"]
@@ -124,8 +124,10 @@ def test_the_rig_mirrors_scales_and_turns_its_pads(name, most):
     assert len(right["pads"]) == len(left["pads"]) == len(table["pads"]) <= most
     for spec, r, lf in zip(table["pads"], right["pads"], left["pads"], strict=True):
         dx, dy, dz = spec["center"]["offset"]
-        assert r["center"]["at"].endswith("_R") or "_R_" in r["center"]["at"]
-        assert lf["center"]["at"] == standard.mirror(r["center"]["at"])
+        at = r["center"]["at"]
+        sided = at.endswith("_R") or "_R_" in at
+        assert sided or not (at.endswith("_L") or "_L_" in at)  # the person's right, or a midline landmark
+        assert lf["center"]["at"] == (standard.mirror(at) if sided else at)
         np.testing.assert_allclose(r["center"]["offset"], [0.1 * dx, -0.1 * dz, 0.1 * dy], atol=1e-5)
         np.testing.assert_allclose(lf["center"]["offset"], [-0.1 * dx, -0.1 * dz, 0.1 * dy], atol=1e-5)
         assert r["radius"] == pytest.approx(0.1 * spec["radius"]) and lf["radius"] == r["radius"]
@@ -143,10 +145,11 @@ def test_the_scene_format_example_builds_on_the_bundled_head(tmp_path):
     assert basis.count > 100 and np.abs(basis.delta).max() > 0.05
 
 
-def test_the_auto_rig_carries_the_cheek_and_brow_pads_to_ict(tmp_path):
+def test_the_auto_rig_carries_the_cheek_brow_and_smile_pads_to_ict(tmp_path):
     """`mimika rig` on ICT-FaceKit writes the pads from landmarks: AU6 keeps the goal with the rig's own landmarks
     (0.88 measured, docs/rigging.md), not only on the hand-placed ones (tests/test_fidelity.py), and AU4's brow
-    pads still carry the artist's brow (0.953 measured; 0.898 without them)."""
+    pads still carry the artist's brow (0.953 measured; 0.898 without them), AU12's smile pads the smile (0.955;
+    0.938 without them)."""
     from benchmarks import ict_fidelity
     from tests.test_rig import HEADS, mimika
 
@@ -155,7 +158,7 @@ def test_the_auto_rig_carries_the_cheek_and_brow_pads_to_ict(tmp_path):
     assert result.returncode == 0, result.stderr
     assert "type: pads" in scene.read_text()
     fields = ict_fidelity.Fields(load_scene(scene))
-    least = {"AU6R": 0.86, "AU6L": 0.86, "AU4R": 0.93, "AU4L": 0.93}
+    least = {"AU6R": 0.86, "AU6L": 0.86, "AU4R": 0.93, "AU4L": 0.93, "AU12R": 0.945, "AU12L": 0.945}
     pairs = [p for p in ict_fidelity.PAIRS if p[0] in least]
     for row in ict_fidelity.compare(fields, ict_fidelity.load_deltas(fields.drawn), pairs, with_fit=False):
         assert row["cosine"] >= least[row["au"]] and all(ict_fidelity.meets(row)), row
