@@ -79,7 +79,8 @@ def generate_geometry(
     params: HeadParams, detail: Detail | None = None
 ) -> tuple[Skin, HeadField, list[ObjObject]]:
     """Meshes only (no textures, no landmarks): what the parameter sweep test checks."""
-    skin, fld = build_skin(params, detail or Detail())
+    detail = detail or Detail()
+    skin, fld = build_skin(params, detail)
     an = fld.a
     ex, ey, ez = an.eye
     eyes = [
@@ -88,7 +89,7 @@ def generate_geometry(
     ]
     objects = [_skin_object(skin)] + [_part_object(e, "eye") for e in eyes]
     objects.append(_part_object(mouth_interior(an, skin), "mouth"))
-    objects += [_part_object(ear(fld, side, detail or Detail()), "ear") for side in (-1.0, 1.0)]
+    objects += [_part_object(ear(fld, side, detail), "ear") for side in (-1.0, 1.0)]
     return skin, fld, objects
 
 

@@ -189,7 +189,7 @@ def mouth_interior(an: Anatomy, skin: Skin) -> Part:
     return Part("mouth", allp, allf, alluv, allf.copy(), vertex_normals(allp, allf))
 
 
-def ear(fld: HeadField, side: float, detail: Detail | None = None) -> Part:
+def ear(fld: HeadField, side: float, detail: Detail) -> Part:
     """One ear (pinna): its own closed mesh, its front edge sunk into the side of the skull.
 
     The skin is star-shaped about one point, which cannot have the gap behind the ear, so each ear is a
@@ -199,7 +199,6 @@ def ear(fld: HeadField, side: float, detail: Detail | None = None) -> Part:
     where the helix rolls over. Texture coordinates are the position in the ear's plane (both faces share the
     texels of ear_diffuse.png).
     """
-    detail = detail or Detail()
     n_ang, n_ring = detail.count(112, 24), detail.count(22, 8)
     es = fld.params.ear_size
     y0, z0 = 0.1 * es, 0.0
