@@ -38,39 +38,54 @@ def command_app(scene: Scene, trust: bool, plugins: bool) -> Iterator[App]:
 
 
 class HeadlessRenderer:
-    """Owns a hidden EGL context: create it in the process (or Ray actor) that renders, never before a fork."""
+    """Owns a hidden EGL context: create it in the process (or Ray actor) that renders, never before a fork.
+    ``switch`` puts another scene in the same context, keeping the framebuffer and the compiled programs."""
 
     def __init__(self, scene: Scene, width: int, height: int, samples: int = 4, mode: str = "textured") -> None:
         from engine.gl.context import use_headless
 
         use_headless(True)
+        from engine.gl.context import create_window
+        from engine.gl.framebuffer import Offscreen
+        from engine.gl.program import ProgramCache
+
+        self.window = create_window(16, 16, visible=False, samples=0)
+        self.programs = ProgramCache()
+        self.size = (width, height)
+        self.mode = mode
+        self.target = Offscreen(width, height, samples=samples)
+        self._load(scene)
+
+    def _load(self, scene: Scene) -> None:
         from engine.ecs.components import RenderSettings, Viewport
         from engine.ecs.runtime import make_app
         from engine.ecs.world import camera
-        from engine.gl.context import create_window
-        from engine.gl.framebuffer import Offscreen
         from engine.gl.systems import add_gl_systems
 
         self.scene = scene
-        self.window = create_window(16, 16, visible=False, samples=0)
         self.app = make_app(scene)
-        self.gl = add_gl_systems(self.app)  # the Renderer: label passes draw its mesh
-        self.app.insert(Viewport(width, height))
+        self.gl = add_gl_systems(self.app, self.programs)  # the Renderer: label passes draw its mesh
+        self.app.insert(Viewport(*self.size))
         self.settings = self.app.get(RenderSettings)
-        self.settings.mode = mode
-        self.target = Offscreen(width, height, samples=samples)
+        self.settings.mode = self.mode
         self.camera = camera()
         self.home = (self.camera.yaw, self.camera.pitch, self.camera.distance)
         self.default_background = self.settings.background
 
+    def switch(self, scene: Scene) -> None:
+        """Render ``scene`` from now on: its mesh, textures and deformers replace the last one's, in the same
+        context and framebuffer; the view and face start from the new scene's own."""
+        self.app.stop()
+        self.gl.delete()
+        self._load(scene)
+
     def set_face(self, values: Mapping[str, float]) -> None:
         """Contractions from neutral (deformers not named go to 0); each is clamped to its range."""
-        from engine.ecs.world import reset, set_contraction
+        from engine.ecs.world import reset, set_contractions
 
         self.app.activate()
         reset()
-        for name, value in values.items():
-            set_contraction(name, value)
+        set_contractions(values)
 
     def set_view(self, yaw: float | None = None, pitch: float | None = None, distance: float | None = None,
                  background: tuple[float, float, float] | None = None, roll: float = 0.0) -> None:
@@ -93,6 +108,8 @@ class HeadlessRenderer:
     def close(self) -> None:
         self.target.delete()
         self.app.stop()
+        self.gl.delete()
+        self.programs.delete()
         self.window.close()
 
     def __enter__(self) -> HeadlessRenderer:

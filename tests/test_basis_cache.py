@@ -13,7 +13,7 @@ import pytest
 
 import engine.scene.basis_cache as basis_cache
 import engine.scene.build as build
-from engine.core.cache import CACHE_FOLDER
+from engine.core.cache import CACHE_FOLDER, read_entry
 from engine.core.schema import PointRef
 from engine.deform.basis import Basis
 from engine.deform.influence import Influence, pack
@@ -216,8 +216,9 @@ def test_without_the_engine_source_nothing_is_cached(tmp_path, builds, monkeypat
         assert len(builds) == len(scene.spec.deformers)
         packed(scene, tmp_path / CACHE_FOLDER)
         builds.clear()
-    assert not any("has_delta" in np.load(p).files or "rot_axis" in np.load(p).files
-                   for p in (tmp_path / CACHE_FOLDER).glob("*.npz"))
+    entries = [read_entry(p) for p in (tmp_path / CACHE_FOLDER).glob("*.npz")]
+    assert entries and all(e is not None for e in entries)  # what is cached (the parsed OBJ) is there
+    assert not any("has_delta" in e or "rot_axis" in e for e in entries)
 
 
 def test_basis_fields_are_all_stored():

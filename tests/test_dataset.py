@@ -18,7 +18,7 @@ from PIL import Image
 from engine.core.errors import SceneError
 from engine.scene.spec import load_scene_spec
 from game.dataset.sampling import load_config, sample
-from tests.conftest import DEFAULT_SCENE, ROOT
+from tests.conftest import DEFAULT_SCENE, ROOT, SCENES, SHARED, needs_shared
 from tests.test_cli import assert_user_error, mimika
 
 
@@ -251,6 +251,7 @@ def test_dataset_pixels_equal_a_fresh_render(tmp_path):
     scene = load_scene(DEFAULT_SCENE)
     config = load_config(None, scene.spec)
     with HeadlessRenderer(scene, 96, 96, 4, "textured") as fresh:
+        fresh.gl.blend_mipmaps = False  # as datasets sample their textures
         for i in (2, 0, 1):
             s = sample(config, scene.spec.facs, 2, i)
             fresh.set_face(s.contractions)
@@ -259,6 +260,22 @@ def test_dataset_pixels_equal_a_fresh_render(tmp_path):
             mask = np.asarray(Image.open(tmp_path / "masks" / f"{i:06d}.png"))
             expected = shade(fresh.render(), s, mask, backdrop.pixels(s.backdrop, (), (96, 96)))
             assert np.array_equal(np.asarray(Image.open(tmp_path / "images" / f"{i:06d}.png")), expected), i
+
+
+def test_sampling_within_one_mipmap_level_changes_the_face_only_a_little():
+    """Datasets sample textures bilinearly within the nearest mipmap level (cheaper on llvmpipe); the editor
+    blends two levels. The option is used (pixels differ) and the picture is the same to a few levels."""
+    from engine.scene.build import load_scene
+    from game.headless import HeadlessRenderer
+
+    with HeadlessRenderer(load_scene(DEFAULT_SCENE), 256, 256, 0, "textured") as r:
+        r.set_face({})
+        assert r.gl.blend_mipmaps  # the default everywhere else
+        blended = r.render()[..., :3].astype(int)
+        r.gl.blend_mipmaps = False
+        nearest = r.render()[..., :3].astype(int)
+    diff = np.abs(blended - nearest).max(axis=2)
+    assert diff.any() and diff.max() <= 24 and diff[diff > 0].mean() < 3.0
 
 
 def test_shading_tables_equal_the_per_pixel_gains(spec):
@@ -409,6 +426,7 @@ def test_one_draw_gives_the_mask_and_depth_of_a_separate_label_pass(tmp_path):
     worker = DatasetWorker(job)
     head = worker._head(0)
     plain = HeadlessRenderer(head.scene, size, size, 0, "textured")
+    plain.gl.blend_mipmaps = False  # as datasets sample their textures
     try:
         assert gl.glGetFragDataLocation(plain.gl.face.id, b"class_id") == -1  # the editor's shader
         head.renderer.window.switch_to()
@@ -438,3 +456,39 @@ def test_one_draw_gives_the_mask_and_depth_of_a_separate_label_pass(tmp_path):
         plain.close()
         head.renderer.window.switch_to()
         worker.close()
+
+
+def test_a_renderer_switched_to_another_scene_draws_what_a_fresh_one_draws():
+    """HeadlessRenderer.switch keeps the context, framebuffer and compiled programs (a dataset's next identity):
+    the next scene's pictures are a fresh renderer's to the bit, through a different mesh and back."""
+    from engine.scene.build import load_scene
+    from game.headless import HeadlessRenderer
+
+    needs_shared(SHARED / "makehuman_head")
+    default, other = load_scene(DEFAULT_SCENE), load_scene(SCENES / "makehuman.yaml")
+    faces = [{"zygomatic_major_R": 0.8, "jaw": 0.5}, {"frontalis_inner_L": 1.0}, {}]
+
+    def pictures(r: HeadlessRenderer) -> list[np.ndarray]:
+        out = []
+        for face in faces:
+            r.set_face({k: v for k, v in face.items() if k in {d.name for d in r.scene.spec.deformers}})
+            r.set_view(15.0, 5.0)
+            out.append(r.render())
+        return out
+
+    with HeadlessRenderer(default, 96, 96, 0, "textured") as r:
+        first = pictures(r)
+        programs = dict(r.programs._programs)
+        r.switch(other)
+        switched = pictures(r)
+        # kept: only a build for another material count is new (MakeHuman has fewer materials)
+        assert all(r.programs._programs[k] is p for k, p in programs.items())
+        programs = dict(r.programs._programs)
+        r.switch(load_scene(DEFAULT_SCENE))
+        back = pictures(r)
+        assert r.programs._programs == programs  # nothing compiled again
+    with HeadlessRenderer(other, 96, 96, 0, "textured") as fresh:
+        expected = pictures(fresh)
+    assert all(np.array_equal(a, b) for a, b in zip(switched, expected, strict=True))
+    assert all(np.array_equal(a, b) for a, b in zip(back, first, strict=True))
+    assert not np.array_equal(first[0], switched[0])

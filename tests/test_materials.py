@@ -154,6 +154,7 @@ def test_auto_antialias_uses_msaa_only_on_a_real_gpu(renderer_name, software):
 
 
 def test_decoded_textures_are_cached_by_content_and_never_trusted_when_corrupt(tmp_path):
+    from engine.core.cache import read_entry
     from engine.gl.meshgpu import decode_image
 
     image = tmp_path / "skin.png"
@@ -170,7 +171,7 @@ def test_decoded_textures_are_cached_by_content_and_never_trusted_when_corrupt(t
     assert np.array_equal(decode_image(image, cache), first)
     entry.write_bytes(b"not a cache entry")  # truncated / garbage
     assert np.array_equal(decode_image(image, cache), first)
-    assert np.load(entry)["rgba"].shape == (16, 24, 4)  # rewritten
+    assert read_entry(entry)["rgba"].shape == (16, 24, 4)  # rewritten
     Image.fromarray(pixels[:, ::-1].copy()).save(image)  # the texture changed: another entry, new pixels
     assert np.array_equal(decode_image(image, cache), pixels[::-1, ::-1])
     assert len(list(cache.glob("*.npz"))) == 2

@@ -30,6 +30,7 @@ def _levels(texture: int) -> list[np.ndarray]:
 def test_cached_mipmaps_are_the_drivers_and_a_damaged_entry_is_made_again(gl_window, tmp_path, monkeypatch):
     from pyglet import gl
 
+    from engine.core.cache import read_entry
     from engine.gl.meshgpu import load_texture
 
     image = tmp_path / "skin.png"
@@ -50,7 +51,7 @@ def test_cached_mipmaps_are_the_drivers_and_a_damaged_entry_is_made_again(gl_win
         assert len(made) == 2
         textures.append(load_texture(image, [], cache)[0])  # uploaded from the cache
         assert len(made) == 2
-        mips = max(stored, key=lambda p: len(np.load(p).files))
+        mips = max(stored, key=lambda p: len(read_entry(p)))
         mips.write_bytes(b"damaged")
         textures.append(load_texture(image, [], cache)[0])  # made again
         assert len(made) == 3
@@ -59,6 +60,6 @@ def test_cached_mipmaps_are_the_drivers_and_a_damaged_entry_is_made_again(gl_win
         for texture in textures[1:]:
             levels = _levels(texture)
             assert all(np.array_equal(a, b) for a, b in zip(reference, levels, strict=True))
-        assert len(np.load(mips).files) == 7  # rewritten: 6 levels and the digest
+        assert len(read_entry(mips)) == 6  # rewritten: 6 levels
     finally:
         gl.glDeleteTextures(len(textures), (gl.GLuint * len(textures))(*textures))

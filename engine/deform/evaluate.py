@@ -69,25 +69,32 @@ def _matrix(pos: np.ndarray, deformer: np.ndarray, values: np.ndarray, size: int
     return sp.csr_matrix((data, (rows, np.repeat(deformer, 3))), shape=(3 * size, cols))
 
 
+def _build(key: tuple, influence: Influence, entries: np.ndarray | None, pos: np.ndarray, size: int) -> _Operators:
+    """The operators of the influence's ``entries`` (all when None), whose positions ``pos`` index ``size``
+    rows."""
+    import scipy.sparse as sp
+    cols = max(influence.deformers, 1)
+    pick = slice(None) if entries is None else entries
+    m = influence.deformer[pick].astype(np.int64)
+    kind = influence.kind[pick]
+    ops = _Operators(key, None, None, None, None, None, kind == ROTATE)
+    lin, bl = kind == ADD, kind == BLEND
+    if lin.any():
+        ops.add = _matrix(pos[lin], m[lin], influence.delta[pick][lin], size, cols)
+        ops.add_n = _matrix(pos[lin], m[lin], influence.dnormal[pick][lin], size, cols)
+    if bl.any():
+        ops.blend = _matrix(pos[bl], m[bl], influence.delta[pick][bl], size, cols)
+        ops.blend_n = _matrix(pos[bl], m[bl], influence.dnormal[pick][bl], size, cols)
+        ops.blend_w = sp.csr_matrix((np.ones(int(bl.sum())), (pos[bl], m[bl])), shape=(size, cols))
+    return ops
+
+
 def _operators(influence: Influence) -> _Operators:
     key = _key(influence)
     cached = _CACHE.get(id(influence))
     if cached is not None and cached.key == key:
         return cached
-    import scipy.sparse as sp
-    size, cols = len(influence.span), max(influence.deformers, 1)
-    pos = influence.position.astype(np.int64)
-    m = influence.deformer.astype(np.int64)
-    kind = influence.kind
-    ops = _Operators(key, None, None, None, None, None, kind == ROTATE)
-    lin, bl = kind == ADD, kind == BLEND
-    if lin.any():
-        ops.add = _matrix(pos[lin], m[lin], influence.delta[lin], size, cols)
-        ops.add_n = _matrix(pos[lin], m[lin], influence.dnormal[lin], size, cols)
-    if bl.any():
-        ops.blend = _matrix(pos[bl], m[bl], influence.delta[bl], size, cols)
-        ops.blend_n = _matrix(pos[bl], m[bl], influence.dnormal[bl], size, cols)
-        ops.blend_w = sp.csr_matrix((np.ones(int(bl.sum())), (pos[bl], m[bl])), shape=(size, cols))
+    ops = _build(key, influence, None, influence.position.astype(np.int64), len(influence.span))
     if id(influence) not in _CACHE:
         weakref.finalize(influence, _CACHE.pop, id(influence), None)
     _CACHE[id(influence)] = ops
@@ -221,17 +228,19 @@ _SUBSETS: dict[int, dict[bytes, _Subset]] = {}  # per Influence (as _CACHE), per
 
 
 def _subset(influence: Influence, at: np.ndarray) -> _Subset:
-    ops = _operators(influence)
+    key = _key(influence)
     cached = _SUBSETS.get(id(influence), {}).get(at.tobytes())
-    if cached is not None and cached.key == ops.key:
+    if cached is not None and cached.key == key:
         return cached
-    rows = (3 * at[:, None] + np.arange(3)).ravel()
-    sub = _Operators(ops.key, *(m[rows] if m is not None else None for m in (ops.add, ops.add_n, ops.blend,
-                                                                             ops.blend_n)),
-                     ops.blend_w[at] if ops.blend_w is not None else None, np.zeros(0, bool))
+    # only the entries on these positions, never the whole mesh's operators: a dataset's head costs ~1 ms here
+    # instead of the ~30 ms of building all of them (each row holds the same entries in the same order, so the
+    # sums are the same to the bit)
     position = influence.position.astype(np.int64)
-    rotate = np.flatnonzero(ops.rotate & np.isin(position, at))
-    found = _Subset(ops.key, at, sub, rotate, np.searchsorted(at, position[rotate]))
+    entries = np.flatnonzero(np.isin(position, at))
+    local = np.searchsorted(at, position[entries])
+    ops = _build(key, influence, entries, local, len(at))
+    rotate = entries[ops.rotate]
+    found = _Subset(key, at, ops, rotate, local[ops.rotate])
     if id(influence) not in _SUBSETS:
         _SUBSETS[id(influence)] = {}
         weakref.finalize(influence, _SUBSETS.pop, id(influence), None)

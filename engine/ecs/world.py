@@ -88,6 +88,15 @@ def set_contraction(name: str, value: float, where: str = "") -> None:
     con.set(value)
 
 
+def set_contractions(values: Mapping[str, float], where: str = "") -> None:
+    """``set_contraction`` for each name, with one query of the deformers for all of them."""
+    found = {d.spec.name: entity for entity, d in deformer_entities()}
+    for name, value in values.items():
+        if name not in found:
+            set_contraction(name, value, where)  # raises, naming what there is
+        esper.component_for_entity(found[name], Contraction).set(value)
+
+
 def reset() -> None:
     """Back to the rest pose exactly: deformation is always from rest, so zero contraction is the rest mesh."""
     for _, c in esper.get_component(Contraction):

@@ -24,6 +24,7 @@ class Program:
     def __init__(self, sources: dict[int, tuple[str, str]], varyings: list[str] | None = None) -> None:
         """``varyings``: vertex outputs captured by transform feedback, interleaved in one buffer."""
         self.id = gl.glCreateProgram()
+        self.user: object | None = None  # whose uniform values it holds (renderers sharing a ProgramCache)
         shaders = []
         for stage, (name, source) in sources.items():
             shader = gl.glCreateShader(stage)
@@ -79,6 +80,32 @@ def load_program(vertex: str, fragment: str, defines: dict[str, int] | None = No
 def load_feedback_program(vertex: str, varyings: list[str]) -> Program:
     """A vertex-only program whose outputs ``varyings`` are captured (rasterisation off while it runs)."""
     return Program({gl.GL_VERTEX_SHADER: (vertex, shader_source(vertex))}, varyings)
+
+
+class ProgramCache:
+    """Programs compiled once per context and kept: a renderer made for the next mesh in the same context (a
+    dataset's next identity) reuses them, and with them what llvmpipe compiled for their first draws (≈ 50 ms a
+    head). Whoever made the cache deletes it, after the renderers that used it."""
+
+    def __init__(self) -> None:
+        self._programs: dict[tuple, Program] = {}
+
+    def get(self, vertex: str, fragment: str, defines: dict[str, int] | None = None) -> Program:
+        key = (vertex, fragment, tuple(sorted((defines or {}).items())))
+        if key not in self._programs:
+            self._programs[key] = load_program(vertex, fragment, defines)
+        return self._programs[key]
+
+    def feedback(self, vertex: str, varyings: list[str]) -> Program:
+        key = (vertex, tuple(varyings))
+        if key not in self._programs:
+            self._programs[key] = load_feedback_program(vertex, varyings)
+        return self._programs[key]
+
+    def delete(self) -> None:
+        for program in self._programs.values():
+            program.delete()
+        self._programs = {}
 
 
 def _define(source: str, defines: dict[str, int] | None) -> str:

@@ -15,7 +15,7 @@ from engine.geometry.objfile import Material
 from engine.gl.framebuffer import screen_rect
 from engine.gl.lights import DEFAULT_LIGHTS, LightRig
 from engine.gl.meshgpu import GpuMesh, _buffer, _gen, upload
-from engine.gl.program import Program, Uniforms, load_feedback_program, load_program
+from engine.gl.program import Program, ProgramCache, Uniforms
 
 INFLUENCE_UNIT, DIFFUSE_UNIT, NORMAL_UNIT = 0, 1, 2
 MATERIALS_BINDING = 3  # uniform buffer binding point of the material table (0 is pyglet's WindowBlock: the 2D HUD)
@@ -69,8 +69,12 @@ def _set_deformation(program: Program, u: Uniforms, deformation: tuple[np.ndarra
 
 class Renderer:
     def __init__(self, mesh: MeshData, warnings: list[str], double_sided: bool = False,
-                 cache: Path | None = None) -> None:
+                 cache: Path | None = None, programs: ProgramCache | None = None) -> None:
+        """``programs``: compiled programs to share with renderers made before or after this one in the same
+        context (its owner deletes them); by default this renderer has its own."""
         self.mesh = mesh
+        self._own_programs = programs is None
+        self.programs = programs if programs is not None else ProgramCache()
         self.double_sided = double_sided
         self.gpu = GpuMesh(mesh, warnings, cache)
         self.batches, materials, maps = self._batches()
@@ -78,7 +82,7 @@ class Renderer:
         # Two builds of the face shader: deforming per vertex (frames where a contraction moves), and drawing
         # positions deformed once into a buffer by transform feedback (frames where nothing moved: the muscle
         # loop is most of a frame's vertex work, and at 1M vertices on a software GPU most of the frame).
-        self.face = load_program("face.vert", "face.frag", sizes)
+        self.face = self.programs.get("face.vert", "face.frag", sizes)
         self.face_u = Uniforms(self.face)
         self._sizes = sizes
         self.still: Program | None = None  # built on the first still frame: a one-frame render never needs it
@@ -89,7 +93,7 @@ class Renderer:
         gl.glBufferData(gl.GL_UNIFORM_BUFFER, table.nbytes, table.ctypes.data, gl.GL_STATIC_DRAW)
         gl.glBindBuffer(gl.GL_UNIFORM_BUFFER, 0)
         _bind_units(self.face, self.face_u)
-        self.overlay = load_program("overlay.vert", "overlay.frag")
+        self.overlay = self.programs.get("overlay.vert", "overlay.frag")
         self.overlay_u = Uniforms(self.overlay)
         self._deformation: tuple[np.ndarray, ...] | None = None  # the last set_deformation's arrays
         self._moved = True  # the last set_deformation changed something: deform per vertex this frame
@@ -104,6 +108,10 @@ class Renderer:
         self._last_view: tuple[np.ndarray, np.ndarray, bool] | None = None  # view, projection, zones shown
         self._class_buffer = 0  # with write_classes: the per-vertex class ids of the CLASS_IDS build
         self.lights: LightRig = DEFAULT_LIGHTS  # set before a draw to light it otherwise (datasets do)
+        # False: textures are sampled bilinearly within the nearest mipmap level instead of blending two levels
+        # (trilinear): ≈ 11 % of a 512² frame on llvmpipe, pixels within a few levels (datasets use it)
+        self.blend_mipmaps = True
+        self._sampler = 0
 
     def write_classes(self, vertex_class: np.ndarray) -> None:
         """From now on every draw also writes a class id per pixel into colour attachment 1 of the bound
@@ -121,9 +129,9 @@ class Renderer:
             upload(self._class_buffer, vertex_class)
             return
         self._class_buffer = _buffer(vertex_class)
-        # the plain builds stay alive: a freed program id could come back for a new one and find the old VAO
-        self._retired = [self.face, *([self.still] if self.still is not None else [])]
-        self.face = load_program("face.vert", "face.frag", {**self._sizes, "CLASS_IDS": 1})
+        # (the plain builds stay alive in the cache: a freed program id could come back for a new one and find
+        # the old VAO)
+        self.face = self.programs.get("face.vert", "face.frag", {**self._sizes, "CLASS_IDS": 1})
         self.face_u = Uniforms(self.face)
         _bind_units(self.face, self.face_u)
         _set_deformation(self.face, self.face_u, self._deformation)
@@ -141,7 +149,7 @@ class Renderer:
 
     def _make_still(self) -> None:
         """The still-frame parts: the PRE_DEFORMED face program, the feedback program, the captured buffer."""
-        self.feedback = load_feedback_program("deform_tf.vert", ["tf_position", "tf_normal"])
+        self.feedback = self.programs.feedback("deform_tf.vert", ["tf_position", "tf_normal"])
         self.feedback_u = Uniforms(self.feedback)
         _bind_units(self.feedback, self.feedback_u)
         # deformed position + normal per render vertex (24 bytes), read by the still program's VAO
@@ -150,7 +158,7 @@ class Renderer:
 
     def _make_still_program(self) -> None:
         defines = {**self._sizes, "PRE_DEFORMED": 1, **({"CLASS_IDS": 1} if self._class_buffer else {})}
-        self.still = load_program("face.vert", "face.frag", defines)
+        self.still = self.programs.get("face.vert", "face.frag", defines)
         self.still_u = Uniforms(self.still)
         _bind_units(self.still, self.still_u)
         self._still_vao = self.gpu.vao_for(self.still.id)
@@ -265,6 +273,9 @@ class Renderer:
             self._capture()
             program, self._u, vao = self.still, self.still_u, self._still_vao
         self._moved = False  # until set_deformation sees new values
+        if program.user is not self:  # another renderer's values may be in it (a shared ProgramCache)
+            _set_deformation(program, self._u, self._deformation)
+            program.user = self
         program.use()
         self._u.mat4("u_view", view)
         self._u.mat4("u_projection", projection)
@@ -343,6 +354,15 @@ class Renderer:
         gl.glBindBuffer(gl.GL_ELEMENT_ARRAY_BUFFER, self.gpu.index_buffer)
 
     def _draw_batches(self, batches: list[Batch]) -> None:
+        if not self.blend_mipmaps:  # a sampler object overrides the textures' own filter on these units
+            if not self._sampler:
+                self._sampler = _gen(gl.glGenSamplers)
+                for name, value in ((gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR_MIPMAP_NEAREST),
+                                    (gl.GL_TEXTURE_MAG_FILTER, gl.GL_LINEAR), (gl.GL_TEXTURE_WRAP_S, gl.GL_REPEAT),
+                                    (gl.GL_TEXTURE_WRAP_T, gl.GL_REPEAT)):
+                    gl.glSamplerParameteri(self._sampler, name, value)
+            for unit in (DIFFUSE_UNIT, NORMAL_UNIT):
+                gl.glBindSampler(unit, self._sampler)
         for batch in batches:
             self._u.int("u_material", batch.material)
             for unit, texture in ((DIFFUSE_UNIT, batch.diffuse), (NORMAL_UNIT, batch.normal)):
@@ -351,6 +371,9 @@ class Renderer:
                     gl.glBindTexture(gl.GL_TEXTURE_2D, texture)
                     self._bound[unit] = texture
             self.gpu.draw_group(batch.first, batch.count)
+        if not self.blend_mipmaps:
+            for unit in (DIFFUSE_UNIT, NORMAL_UNIT):
+                gl.glBindSampler(unit, 0)
 
     def _draw_overlays(self, view: np.ndarray, projection: np.ndarray) -> None:
         self.overlay.use()
@@ -375,8 +398,10 @@ class Renderer:
             bufs.append(self._class_buffer)
         if self.still is not None:
             bufs.append(self._deformed)
-            for program in (self.still, self.feedback):
-                program.delete()
+        if self._own_programs:
+            self.programs.delete()
         for buf in bufs:
             gl.glDeleteBuffers(1, ctypes.byref(gl.GLuint(buf)))
+        if self._sampler:
+            gl.glDeleteSamplers(1, ctypes.byref(gl.GLuint(self._sampler)))
         gl.glDeleteVertexArrays(1, ctypes.byref(gl.GLuint(self._overlay_vao)))

@@ -10,6 +10,7 @@ from engine.ecs.app import App, System
 from engine.ecs.components import DeformState, RenderSettings, SceneState, Viewport
 from engine.ecs.systems import contraction_vector
 from engine.ecs.world import camera, deformers
+from engine.gl.program import ProgramCache
 from engine.gl.renderer import Renderer
 
 
@@ -85,12 +86,13 @@ class RenderSystem(System):
                            settings.show_zones, settings.background, settings.show_selection)
 
 
-def add_gl_systems(app: App) -> Renderer:
-    """Create the renderer for the app's scene and add the GL systems; needs a current GL context."""
+def add_gl_systems(app: App, programs: ProgramCache | None = None) -> Renderer:
+    """Create the renderer for the app's scene and add the GL systems; needs a current GL context.
+    ``programs``: shared with other renderers of this context (see Renderer)."""
     scene = app.get(SceneState).scene
     known = len(scene.warnings)
     renderer = Renderer(scene.mesh, scene.warnings, double_sided=scene.spec.double_sided,
-                        cache=cache_beside(scene.spec.path))
+                        cache=cache_beside(scene.spec.path), programs=programs)
     for warning in scene.warnings[known:]:  # textures that exist but cannot be read: say so, on stderr and HUD
         app.report(f"warning: {warning}")
     app.add_system(DeformationSystem(renderer))

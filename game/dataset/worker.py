@@ -11,6 +11,7 @@ each atomically and the image last (an image that exists is complete, with all i
 
 from __future__ import annotations
 
+import functools
 import io
 import json
 import math
@@ -22,20 +23,26 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from PIL import Image
 
+from engine.core.cache import cache_beside, cached, key_of, source_digest
 from engine.core.yamlio import atomic_write_bytes
+from engine.geometry import mesh as mesh_module
 from engine.geometry.shapes import Shape
-from game.dataset import backdrop, lights
+from game.dataset import backdrop, headpoints, landmarks68, lights
+from game.dataset import classes as classes_module
 from game.dataset.classes import vertex_classes
 from game.dataset.headpoints import HeadFrame
-from game.dataset.landmarks68 import load_curves, locate, needed_landmarks
+from game.dataset.landmarks68 import Curve, load_curves, locate, needed_landmarks
 from game.dataset.png import encode_png
 from game.dataset.projection import intrinsics, linear_depth, linear_depth_near, pose, project, to_camera, visible
 from game.dataset.sampling import OCCLUDER_CLASS, DatasetConfig, Sample, load_config, sample
 
 if TYPE_CHECKING:
     from engine.gl.passes import ClassTarget
+    from engine.scene.build import Scene
+    from game.headless import HeadlessRenderer
 
 IMAGES, MASKS, LABEL_FILES, DEPTH, NORMALS = "images", "masks", "labels", "depth", "normals"
+_LABEL_MODULES = (landmarks68, classes_module, headpoints, mesh_module)  # the code head_labels' cache derives from
 PASSES = ("depth", "normals")
 DEPTH_SCALE = 1e-4  # depth PNG counts per scene unit: the depth map stores distance / (size * DEPTH_SCALE)
 VISIBILITY_CM = 0.3  # a landmark up to this far behind the rendered surface still counts as seen
@@ -104,15 +111,16 @@ def encode(pixels: np.ndarray, suffix: str) -> bytes:
     if suffix == ".jpg":
         Image.fromarray(pixels).save(buf, format="JPEG", quality=92)
     else:
-        return encode_png(pixels)  # zlib level 1, one filter for every row: speed over a few % of size
+        return encode_png(pixels)  # one filter for every row, fast deflate: speed over a few % of size
     return buf.getvalue()
 
 
 class Head:
     """One identity loaded in the worker's context: renderer (colour, mask and depth in one draw), the normals
-    pass when asked, and where its 68 points are."""
+    pass when asked, and where its 68 points are. ``renderer``: the last head's, switched to this one (its
+    context, framebuffer and compiled programs kept: ≈ 0.1 s less per head than a new one)."""
 
-    def __init__(self, job: Job, k: int) -> None:
+    def __init__(self, job: Job, k: int, renderer: HeadlessRenderer | None = None) -> None:
         from engine.ecs.components import DeformState
         from engine.scene.build import load_scene
         from game.headless import HeadlessRenderer
@@ -121,22 +129,23 @@ class Head:
         spec = self.scene.spec
         self.config: DatasetConfig = load_config(Path(job.config) if job.config else None, spec)
         self.identity = json.loads(job.identities[k])
-        self.renderer = HeadlessRenderer(self.scene, job.width, job.height, job.samples, job.mode)
-        mesh = self.scene.mesh
-        self.frame = HeadFrame.of(mesh, spec.landmarks, spec.path.name)
-        objects = spec.select if spec.select is not None else [g.part for g in mesh.groups]
-        curves = load_curves()
-        placed = all(isinstance(spec.landmarks.get(n), tuple) for n in needed_landmarks(curves))
-        # a scene without mimika's landmark names still makes images, masks and AU labels, without the 68 points
-        self.landmarks = locate(curves, mesh, self.frame, objects) if placed else None
-        classes = vertex_classes(self.config.classes, mesh, self.frame)
-        from engine.gl.passes import ClassTarget, LabelPass, ShapePass  # after HeadlessRenderer chose headless GL
+        if renderer is None:
+            renderer = HeadlessRenderer(self.scene, job.width, job.height, job.samples, job.mode)
+            from engine.gl.passes import ClassTarget  # after HeadlessRenderer chose headless GL
 
-        # the colour draw writes the mask too (a second, integer attachment) and its depth buffer gives the
-        # landmarks' visibility: no second draw of the head per image
-        self.renderer.target.delete()
-        self.renderer.target = ClassTarget(job.width, job.height, samples=job.samples)
+            # the colour draw writes the mask too (a second, integer attachment) and its depth buffer gives the
+            # landmarks' visibility: no second draw of the head per image
+            renderer.target.delete()
+            renderer.target = ClassTarget(job.width, job.height, samples=job.samples)
+        else:
+            renderer.switch(self.scene)
+        self.renderer = renderer
+        self.frame = HeadFrame.of(self.scene.mesh, spec.landmarks, spec.path.name)
+        self.landmarks, classes = head_labels(self.scene, self.config, self.frame)
+        from engine.gl.passes import LabelPass, ShapePass
+
         self.renderer.gl.write_classes(classes)
+        self.renderer.gl.blend_mipmaps = False  # ≈ 3.7 ms an image; docs/datasets.md, "Speed"
         self.normals = (LabelPass(self.renderer.gl, classes, job.width, job.height)
                         if "normals" in job.passes else None)
         names = self.config.class_names()
@@ -148,12 +157,44 @@ class Head:
     def target(self) -> ClassTarget:
         return self.renderer.target  # type: ignore[return-value]
 
-    def close(self) -> None:
+    def release(self) -> HeadlessRenderer:
+        """This head's own GL parts freed; the renderer stays, for the next head."""
         if self.normals is not None:
             self.normals.delete()
         if self.shapes is not None:
             self.shapes.delete()
-        self.renderer.close()
+        return self.renderer
+
+    def close(self) -> None:
+        self.release().close()
+
+
+@functools.cache
+def _curves() -> list[Curve]:
+    return load_curves()  # the same file for every head a worker loads
+
+
+def head_labels(scene: Scene, config: DatasetConfig, frame: HeadFrame) -> tuple[np.ndarray | None, np.ndarray]:
+    """Where the head's 68 points are (position indices; None for a scene without mimika's landmark names, which
+    still makes images, masks and AU labels) and each render vertex's mask class: ≈ 30 ms a head, kept in the
+    scene's cache under everything they derive from."""
+    mesh, spec = scene.mesh, scene.spec
+    objects = spec.select if spec.select is not None else [g.part for g in mesh.groups]
+    curves = _curves()
+    placed = all(isinstance(spec.landmarks.get(n), tuple) for n in needed_landmarks(curves))
+    parts = sorted(mesh.part_positions.items())
+    key = key_of(b"dataset-head-1", *(source_digest(m.__file__) or "" for m in _LABEL_MODULES), repr(curves),
+                 repr(config.classes), repr(sorted(frame.landmarks.items())), frame.axes, frame.units_per_cm,
+                 repr(objects), placed, mesh.rest, mesh.vertex_pos, mesh.vertex_uv, repr([n for n, _ in parts]),
+                 *[a for _, a in parts])
+
+    def compute() -> dict[str, np.ndarray]:
+        points = locate(curves, mesh, frame, objects) if placed else np.zeros(0, np.int64)
+        return {"landmarks": points, "classes": vertex_classes(config.classes, mesh, frame)}
+
+    digests_known = all(source_digest(m.__file__) for m in _LABEL_MODULES)
+    found = cached(cache_beside(spec.path) if digests_known else None, key, compute)
+    return (found["landmarks"] if placed else None), found["classes"]
 
 
 class DatasetWorker:
@@ -169,10 +210,14 @@ class DatasetWorker:
 
     def _head(self, k: int) -> Head:
         if self.head_index != k:
-            if self.head is not None:
-                self.head.close()
+            renderer = self.head.release() if self.head is not None else None
             self.head, self.head_index = None, -1  # a head that fails to load leaves none half-made
-            self.head, self.head_index = Head(self.job, k), k
+            try:
+                self.head, self.head_index = Head(self.job, k, renderer), k
+            except BaseException:
+                if renderer is not None:  # it may hold half of the failed head: the next starts afresh
+                    renderer.close()
+                raise
         assert self.head is not None
         return self.head
 
