@@ -32,11 +32,11 @@ action_units:
     name: lid tightener
     R: {lid_lower_R: 0.6, lid_upper_R: 0.05, orbicularis_oculi_R: 0.15}
     L: {lid_lower_L: 0.6, lid_upper_L: 0.05, orbicularis_oculi_L: 0.15}
-  AU9:
+  AU9:  # the levator nasi and procerus, and the tissue of the sneer they move (game/rig/standard.py: nose_pads)
     name: nose wrinkler
     muscles: {procerus: 0.5}
-    R: {levator_nasi_R: 1.0}
-    L: {levator_nasi_L: 1.0}
+    R: {levator_nasi_R: 1.0, nose_pads_R: 1.0}
+    L: {levator_nasi_L: 1.0, nose_pads_L: 1.0}
   AU10:
     name: upper lip raiser
     R: {levator_labii_R: 1.0, levator_nasi_R: 0.3}
@@ -81,7 +81,10 @@ action_units:
     L: {depressor_labii_L: 0.82, levator_labii_L: 0.75}
   AU23:
     name: lip tightener
-    muscles: {orbicularis_oris: 1.0}
+    # the lips pressed flat and thinned (ICT's mouthPress: cosine 0.87, ratio 0.86 on the ICT rig); the
+    # orbicularis-oris sphincter this used to fire pouted them forward and narrowed the mouth (0.18)
+    R: {lip_press_R: 1.0}
+    L: {lip_press_L: 1.0}
   AU24:
     name: lip pressor
     # the lower lip pressed up into the upper one, lips drawn slightly back (ICT's artist mouthPress: cosine 0.79,

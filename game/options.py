@@ -10,7 +10,7 @@ import argparse
 import math
 import os
 import sys
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -113,6 +113,8 @@ def add_view_options(parser: argparse.ArgumentParser) -> None:
                         help="point the camera looks at: a landmark of the scene or mesh coordinates")
     parser.add_argument("--distance", help="camera distance from the target, in head sizes (the scene's default "
                                            "is its camera.distance)")
+    parser.add_argument("--no-wrinkles", action="store_true",
+                        help="shade no skin lines where the skin is compressed (the scene's 'wrinkles')")
 
 
 @dataclass
@@ -134,7 +136,10 @@ class View:
 
 
 def parse_view(args: argparse.Namespace, scene: Scene) -> View:
-    """The view options, checked against the scene (a landmark target must exist)."""
+    """The view options, checked against the scene (a landmark target must exist); --no-wrinkles turns the
+    scene's skin lines off (before its renderer is made)."""
+    if getattr(args, "no_wrinkles", False):
+        scene.spec.wrinkles = replace(scene.spec.wrinkles, enabled=False)
     view = View(
         yaw=parse_number(args.yaw, "--yaw", -3600, 3600) if args.yaw is not None else None,
         pitch=parse_number(args.pitch, "--pitch", -89, 89) if args.pitch is not None else None,

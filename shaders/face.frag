@@ -41,6 +41,32 @@ uniform vec3 u_rim_dir;
 uniform vec3 u_rim_colour;     // colour x intensity
 uniform vec3 u_ambient;
 
+#ifdef WRINKLES
+// Skin lines where the skin is compressed (docs/scene-format.md "wrinkles"): grooves across the most compressive
+// principal direction. face.vert gives each of the 4 families (deform.glsl line_weights) its phase and weight;
+// here only a groove profile per family, one vec4 wide: llvmpipe runs every instruction of a shader for every
+// fragment whatever the branches, so this is what every skin pixel pays (docs/benchmarks.md).
+in vec4 v_phase;
+in vec4 v_lines;  // faded already where the lines would come closer than ~2.5 pixels (face.vert)
+uniform vec3 u_skin_view[4];  // the families' directions in view space (engine/gl/renderer.py, per draw)
+uniform vec4 u_wrinkle;  // strength, wavelength, threshold, cavity
+const float GROOVE = 0.3;  // half the width of a groove, in periods (the rest of a period is flat skin)
+
+// n: the shading normal (view space), tilted in place; returns the factor the base colour is darkened by.
+float skin_lines(inout vec3 n) {
+    // profile h = -(1 - u^2)^2, u = (fract(phase) - 1/2) / GROOVE inside a groove; its slope 4u(1 - u^2) is at
+    // most 1.54 (u = 1/sqrt 3), so u(1 - u^2) / 0.385 is the slope normalised to 1
+    vec4 u = clamp((fract(v_phase) - 0.5) * (1.0 / GROOVE), -1.0, 1.0);
+    vec4 q = 1.0 - u * u;
+    vec4 s = v_lines * u * q * 2.598;
+    // the slope along the normal only changes the length of n - g, which normalize takes out
+    vec3 g = s.x * u_skin_view[0] + s.y * u_skin_view[1] + s.z * u_skin_view[2] + s.w * u_skin_view[3];
+    // untouched where no line is (the rest pose gives the plain shader's pixels to the bit)
+    n = dot(g, g) > 0.0 ? normalize(n - u_wrinkle.x * g) : n;
+    return 1.0 - u_wrinkle.w * dot(v_lines, q * q);
+}
+#endif
+
 void main() {
 #ifdef CLASS_IDS
     class_id = v_class;
@@ -62,6 +88,9 @@ void main() {
             n = normalize(mat3(t, b, n) * m);
         }
     }
+#ifdef WRINKLES
+    float cavity = skin_lines(n);
+#endif
     vec3 base = mat.diffuse_opacity.rgb;
     float alpha = mat.diffuse_opacity.a;
     if (mat.maps.x != 0 && u_mode == 0) {
@@ -70,6 +99,9 @@ void main() {
         alpha *= tex.a;
     }
     if (u_mode == 2) base = vec3(0.72, 0.66, 0.62);
+#ifdef WRINKLES
+    base *= cavity;
+#endif
     vec3 v = normalize(-v_view_pos);
     float key = max(dot(n, u_key_dir), 0.0);
     float fill = max(dot(n, u_fill_dir), 0.0);

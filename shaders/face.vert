@@ -9,11 +9,23 @@ in ivec2 a_span;
 
 uniform mat4 u_view;
 uniform mat4 u_projection;
+#ifdef WRINKLES
+uniform float u_pixels;  // pixels per scene unit at view distance 1 (engine/gl/renderer.py, per draw)
+#endif
 
 out vec3 v_view_pos;
 out vec3 v_normal;
 out vec4 v_tangent;
 out vec2 v_uv;
+#ifdef WRINKLES
+// skin lines (face.frag): each family's phase, fixed to the skin by the rest position, and its weight
+out vec4 v_phase;
+out vec4 v_lines;
+#ifdef PRE_DEFORMED
+in vec3 a_rest;      // the rest position, bound beside the captured buffer
+in vec4 a_lines;     // captured with the deformation (deform_tf.vert)
+#endif
+#endif
 #ifdef CLASS_IDS
 // datasets only (engine/gl/passes.py): a class id per vertex, written by face.frag as a second colour output
 in float a_class;
@@ -26,11 +38,24 @@ void main() {
 #ifdef PRE_DEFORMED
     p = a_position;  // deformed already, by deform_tf.vert into the buffer bound here
     n = a_normal;
+#ifdef WRINKLES
+    v_phase = skin_phases(a_rest);
+    v_lines = a_lines;
+#endif
+#elif defined(WRINKLES)
+    vec3 strain;
+    deform(a_position, a_normal, a_span, p, n, strain);
+    v_lines = line_weights(a_position, a_normal, strain);
+    v_phase = skin_phases(a_position);
 #else
     deform(a_position, a_normal, a_span, p, n);
 #endif
     vec4 view = u_view * vec4(p, 1.0);
     v_view_pos = view.xyz;
+#ifdef WRINKLES
+    // lines closer than ~2.5 pixels would alias: they fade out from 4 (the spacing seen face-on)
+    v_lines *= smoothstep(2.5, 4.0, u_wrinkle.y * u_pixels / max(-view.z, 1e-6));
+#endif
     mat3 rot = mat3(u_view);
     v_normal = rot * n;
     // Keep the tangent perpendicular to the deformed normal (Gram-Schmidt) so the normal map follows the skin.

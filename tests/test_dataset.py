@@ -9,6 +9,7 @@ import signal
 import subprocess
 import sys
 import time
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -249,6 +250,7 @@ def test_dataset_pixels_equal_a_fresh_render(tmp_path):
     worker.render([0, 1, 2])
     worker.close()
     scene = load_scene(DEFAULT_SCENE)
+    scene.spec.wrinkles = replace(scene.spec.wrinkles, enabled=False)  # as datasets draw by default
     config = load_config(None, scene.spec)
     with HeadlessRenderer(scene, 96, 96, 4, "textured") as fresh:
         fresh.gl.blend_mipmaps = False  # as datasets sample their textures

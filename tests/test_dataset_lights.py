@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import json
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -205,6 +206,7 @@ def test_a_dataset_with_lights_labels_what_it_lit(tmp_path):
     labels = {k: [json.loads(line) for line in (f / "labels.jsonl").read_text().splitlines()]
               for k, f in folders.items()}
     scene = load_scene(DEFAULT_SCENE)
+    scene.spec.wrinkles = replace(scene.spec.wrinkles, enabled=False)  # as datasets draw by default
     config = load_config(lit_cfg, scene.spec)
     with HeadlessRenderer(scene, 96, 96, 0, "textured") as fresh:
         fresh.gl.blend_mipmaps = False  # as datasets sample their textures

@@ -113,10 +113,12 @@ def test_gpu_matches_numpy_for_pads(tmp_path, gl_window):
     assert np.abs(gpu_n - cpu_n).max() <= 1e-3
 
 
-@pytest.mark.parametrize(("name", "most"), [("cheek_pads", 6), ("brow_pads", 16), ("smile_pads", 12)])
+@pytest.mark.parametrize(("name", "most"), [("cheek_pads", 6), ("brow_pads", 16), ("smile_pads", 12),
+                                            ("nose_pads", 16), ("lip_press", 16)])
 def test_the_rig_mirrors_scales_and_turns_its_pads(name, most):
-    """AU6's, AU4's and AU12's pads in game/rig/standard.py: the left side is the mirror of the right, lengths and
-    moves scale with the head, centres' offsets turn into the OBJ's axes while moves stay in the scene frame."""
+    """AU6's, AU4's, AU12's, AU9's and AU23's pads in game/rig/standard.py: the left side is the mirror of the
+    right, lengths and moves scale with the head, centres' offsets turn into the OBJ's axes while moves stay in the
+    scene frame."""
     frame = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]])  # rows right, up, front: +z up
     muscles = {m["name"]: m for m in standard.rig(0.1, {}, False, frame)}
     right, left = muscles[f"{name}_R"], muscles[f"{name}_L"]
@@ -149,7 +151,7 @@ def test_the_auto_rig_carries_the_cheek_brow_and_smile_pads_to_ict(tmp_path):
     """`mimika rig` on ICT-FaceKit writes the pads from landmarks: AU6 keeps the goal with the rig's own landmarks
     (0.88 measured, docs/rigging.md), not only on the hand-placed ones (tests/test_fidelity.py), and AU4's brow
     pads still carry the artist's brow (0.953 measured; 0.898 without them), AU12's smile pads the smile (0.955;
-    0.938 without them)."""
+    0.938 without them), AU9's nose pads the sneer (0.949; 0.904 without them)."""
     from benchmarks import ict_fidelity
     from tests.test_rig import HEADS, mimika
 
@@ -158,7 +160,8 @@ def test_the_auto_rig_carries_the_cheek_brow_and_smile_pads_to_ict(tmp_path):
     assert result.returncode == 0, result.stderr
     assert "type: pads" in scene.read_text()
     fields = ict_fidelity.Fields(load_scene(scene))
-    least = {"AU6R": 0.86, "AU6L": 0.86, "AU4R": 0.93, "AU4L": 0.93, "AU12R": 0.945, "AU12L": 0.945}
+    least = {"AU6R": 0.86, "AU6L": 0.86, "AU4R": 0.93, "AU4L": 0.93, "AU12R": 0.945, "AU12L": 0.945,
+             "AU9R": 0.93, "AU9L": 0.93}
     pairs = [p for p in ict_fidelity.PAIRS if p[0] in least]
     for row in ict_fidelity.compare(fields, ict_fidelity.load_deltas(fields.drawn), pairs, with_fit=False):
         assert row["cosine"] >= least[row["au"]] and all(ict_fidelity.meets(row)), row

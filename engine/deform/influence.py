@@ -1,7 +1,8 @@
 """Pack deformer bases into the per-vertex layout the vertex shader reads, once per selection.
 
 Layout: entries sorted by position; each entry is three RGBA32F texels of a buffer texture
-``(deformer, kind, rotation slot, weight) (D.xyz, 0) (dN.xyz, 0)``; each position has (offset, count) into
+``(deformer, kind, rotation slot, weight) (D.xyz, 0) (dN.xyz, 0)`` (with skin wrinkles on, a linear entry's
+weight and the two zeros carry its strain: ``texels``); each position has (offset, count) into
 the entries. ``dN`` is the first-order change of the vertex normal for a linear deformer at contraction 1, the
 same quantity glTF morph targets carry, so shading follows the skin at O(deformers) cost per frame.
 """
@@ -41,7 +42,10 @@ class Influence:
     rotations: list[Rotation]
     deformers: int
 
-    def texels(self) -> np.ndarray:
+    def texels(self, strain: np.ndarray | None = None) -> np.ndarray:
+        """The buffer texture's texels. ``strain`` (entries, 3; engine.deform.strain.entry_strains) fills the
+        slots a linear entry leaves unused, (e_tt, e_bb, e_tb) in (D.w, dN.w, weight): the shader's WRINKLES
+        build reads them with the texels it fetches anyway (a linear entry's weight is 1 and never read)."""
         n = len(self.position)
         out = np.zeros((n, 3, 4), dtype=np.float32)
         out[:, 0, 0] = self.deformer
@@ -50,6 +54,11 @@ class Influence:
         out[:, 0, 3] = self.weight
         out[:, 1, :3] = self.delta
         out[:, 2, :3] = self.dnormal
+        if strain is not None:
+            linear = self.kind != ROTATE
+            out[linear, 1, 3] = strain[linear, 0]
+            out[linear, 2, 3] = strain[linear, 1]
+            out[linear, 0, 3] = strain[linear, 2]
         return out.reshape(-1, 4)
 
 

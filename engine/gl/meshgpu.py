@@ -13,7 +13,8 @@ import numpy as np
 from PIL import Image
 from pyglet import gl
 
-from engine.core.cache import cached, key_of
+from engine.core.cache import cached, key_of, source_digest
+from engine.deform import strain
 from engine.deform.influence import Influence
 from engine.geometry.mesh import MeshData
 
@@ -137,9 +138,13 @@ def _mipmapped(rgba: np.ndarray, path: Path, cache: Path | None) -> None:
 class GpuMesh:
     ATTRIBUTES = ("a_position", "a_normal", "a_uv", "a_tangent", "a_span")
 
-    def __init__(self, mesh: MeshData, warnings: list[str], cache: Path | None = None) -> None:
-        """``cache``: the folder for decoded textures (see decode_image), or None."""
+    def __init__(self, mesh: MeshData, warnings: list[str], cache: Path | None = None, strain: bool = False) -> None:
+        """``cache``: the folder for decoded textures (see decode_image) and entry strains, or None. ``strain``:
+        the influence texels carry each linear entry's skin strain (shaders' WRINKLES builds)."""
         self.mesh = mesh
+        self.strain = strain
+        self._cache = cache
+        self._wrinkles: np.ndarray | None = None
         vp = mesh.vertex_pos
         self.vertex_count = len(vp)
         self._arrays = {
@@ -193,8 +198,16 @@ class GpuMesh:
         self._vaos[program_id] = vao
         return vao
 
-    def upload_influence(self, influence: Influence | None) -> None:
-        """The once-per-selection upload: per-vertex spans and the packed entries."""
+    def bind_rest(self, location: int) -> None:
+        """The rest positions as attribute ``location`` of the bound vertex array."""
+        gl.glBindBuffer(gl.GL_ARRAY_BUFFER, self._buffers["a_position"])
+        gl.glEnableVertexAttribArray(location)
+        gl.glVertexAttribPointer(location, 3, gl.GL_FLOAT, gl.GL_FALSE, 0, None)
+
+    def upload_influence(self, influence: Influence | None, wrinkles: np.ndarray | None = None) -> None:
+        """The once-per-selection upload: per-vertex spans and the packed entries. ``wrinkles``: per deformer
+        (uniform slot) the scale of its strain in the line shading (a scene's ``wrinkles:`` key; default 1)."""
+        self._wrinkles = wrinkles
         self.influence_version += 1  # what was deformed with the old influence is stale now
         self.influence = influence  # kept for what bounds the deformed mesh (Renderer.screen_rect)
         if influence is None:
@@ -202,7 +215,7 @@ class GpuMesh:
             texels = np.zeros((3, 4), np.float32)
         else:
             spans = np.ascontiguousarray(influence.span[self.mesh.vertex_pos], dtype=np.int32)
-            texels = influence.texels()
+            texels = influence.texels(self._strains(influence) if self.strain else None)
             if len(texels) == 0:
                 texels = np.zeros((3, 4), np.float32)
         gl.glBindBuffer(gl.GL_COPY_WRITE_BUFFER, self._span_buffer)
@@ -213,6 +226,29 @@ class GpuMesh:
         gl.glBindTexture(gl.GL_TEXTURE_BUFFER, self.influence_texture)
         gl.glTexBuffer(gl.GL_TEXTURE_BUFFER, gl.GL_RGBA32F, self.influence_tbo)
         gl.glBindBuffer(gl.GL_TEXTURE_BUFFER, 0)
+
+    def _strains(self, influence: Influence) -> np.ndarray:
+        """engine.deform.strain.entry_strains for this mesh, through the cache folder (a few tenths of a second
+        on a 35k-position head, paid once per selection otherwise)."""
+        mesh = self.mesh
+        arrays = (influence.position, influence.deformer, influence.kind, influence.delta, mesh.rest,
+                  mesh.triangles, mesh.normals, mesh.frame)
+
+        def compute() -> dict[str, np.ndarray]:
+            return {"strain": strain.entry_strains(influence, mesh.rest, mesh.triangles, mesh.normals,
+                                                   mesh.frame[1], mesh.frame[2])}
+
+        code = source_digest(strain.__file__)
+        if self._cache is None or code is None:
+            out = compute()["strain"]
+        else:
+            out = cached(self._cache, key_of(b"entry-strain-1", code, *arrays), compute)["strain"]
+            out = out if out.shape == (len(influence.position), 3) else compute()["strain"]
+        scale = self._wrinkles
+        if scale is not None and len(scale) and not np.all(scale == 1.0):
+            at = np.minimum(influence.deformer.astype(np.int64), len(scale) - 1)
+            out = (out * scale[at][:, None]).astype(np.float32)
+        return out
 
     def bind_influence(self, unit: int) -> None:
         gl.glActiveTexture(gl.GL_TEXTURE0 + unit)

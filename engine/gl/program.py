@@ -77,9 +77,9 @@ def load_program(vertex: str, fragment: str, defines: dict[str, int] | None = No
                     gl.GL_FRAGMENT_SHADER: (fragment, _define(shader_source(fragment), defines))})
 
 
-def load_feedback_program(vertex: str, varyings: list[str]) -> Program:
+def load_feedback_program(vertex: str, varyings: list[str], defines: dict[str, int] | None = None) -> Program:
     """A vertex-only program whose outputs ``varyings`` are captured (rasterisation off while it runs)."""
-    return Program({gl.GL_VERTEX_SHADER: (vertex, shader_source(vertex))}, varyings)
+    return Program({gl.GL_VERTEX_SHADER: (vertex, _define(shader_source(vertex), defines))}, varyings)
 
 
 class ProgramCache:
@@ -96,10 +96,10 @@ class ProgramCache:
             self._programs[key] = load_program(vertex, fragment, defines)
         return self._programs[key]
 
-    def feedback(self, vertex: str, varyings: list[str]) -> Program:
-        key = (vertex, tuple(varyings))
+    def feedback(self, vertex: str, varyings: list[str], defines: dict[str, int] | None = None) -> Program:
+        key = (vertex, tuple(varyings), tuple(sorted((defines or {}).items())))
         if key not in self._programs:
-            self._programs[key] = load_feedback_program(vertex, varyings)
+            self._programs[key] = load_feedback_program(vertex, varyings, defines)
         return self._programs[key]
 
     def delete(self) -> None:

@@ -10,6 +10,7 @@ import numpy as np
 from pyglet import gl
 
 from engine.deform.bounds import DisplacementBound
+from engine.deform.strain import FAMILIES, Wrinkles, skin_origin
 from engine.geometry.mesh import MeshData
 from engine.geometry.objfile import Material
 from engine.gl.framebuffer import screen_rect
@@ -57,6 +58,24 @@ def _bind_units(program: Program, u: Uniforms) -> None:
     program.stop()
 
 
+def skin_uniforms(mesh: MeshData, wrinkles: Wrinkles) -> dict[str, np.ndarray]:
+    """The WRINKLES builds' constant uniforms: the strain frame and line families (deform.glsl), the settings."""
+    return {"u_strain_up": mesh.frame[1], "u_strain_front": mesh.frame[2], "u_skin_origin": skin_origin(mesh),
+            "u_wrinkle": np.array(wrinkles.uniforms(mesh.size)), "u_skin_families": FAMILIES @ mesh.frame}
+
+
+def _set_skin(program: Program, u: Uniforms, skin: dict[str, np.ndarray] | None) -> None:
+    if skin is None:
+        return
+    program.use()
+    for name, value in skin.items():
+        if value.ndim == 2:
+            u.vec3s(name, value)
+        else:
+            u.vec(name, value)
+    program.stop()
+
+
 def _set_deformation(program: Program, u: Uniforms, deformation: tuple[np.ndarray, ...] | None) -> None:
     if deformation is None:
         return
@@ -69,16 +88,19 @@ def _set_deformation(program: Program, u: Uniforms, deformation: tuple[np.ndarra
 
 class Renderer:
     def __init__(self, mesh: MeshData, warnings: list[str], double_sided: bool = False,
-                 cache: Path | None = None, programs: ProgramCache | None = None) -> None:
-        """``programs``: compiled programs to share with renderers made before or after this one in the same
+                 cache: Path | None = None, wrinkles: Wrinkles | None = None,
+                 programs: ProgramCache | None = None) -> None:
+        """``wrinkles``: skin lines where deformers compress the skin (None or disabled: the plain shaders).
+        ``programs``: compiled programs to share with renderers made before or after this one in the same
         context (its owner deletes them); by default this renderer has its own."""
         self.mesh = mesh
         self._own_programs = programs is None
         self.programs = programs if programs is not None else ProgramCache()
         self.double_sided = double_sided
-        self.gpu = GpuMesh(mesh, warnings, cache)
+        self._skin = skin_uniforms(mesh, wrinkles) if wrinkles is not None and wrinkles.enabled else None
+        self.gpu = GpuMesh(mesh, warnings, cache, strain=self._skin is not None)
         self.batches, materials, maps = self._batches()
-        sizes = {"MAX_MATERIALS": max(len(materials), 1)}
+        sizes = {"MAX_MATERIALS": max(len(materials), 1), **({"WRINKLES": 1} if self._skin is not None else {})}
         # Two builds of the face shader: deforming per vertex (frames where a contraction moves), and drawing
         # positions deformed once into a buffer by transform feedback (frames where nothing moved: the muscle
         # loop is most of a frame's vertex work, and at 1M vertices on a software GPU most of the frame).
@@ -93,6 +115,7 @@ class Renderer:
         gl.glBufferData(gl.GL_UNIFORM_BUFFER, table.nbytes, table.ctypes.data, gl.GL_STATIC_DRAW)
         gl.glBindBuffer(gl.GL_UNIFORM_BUFFER, 0)
         _bind_units(self.face, self.face_u)
+        _set_skin(self.face, self.face_u, self._skin)
         self.overlay = self.programs.get("overlay.vert", "overlay.frag")
         self.overlay_u = Uniforms(self.overlay)
         self._deformation: tuple[np.ndarray, ...] | None = None  # the last set_deformation's arrays
@@ -134,6 +157,7 @@ class Renderer:
         self.face = self.programs.get("face.vert", "face.frag", {**self._sizes, "CLASS_IDS": 1})
         self.face_u = Uniforms(self.face)
         _bind_units(self.face, self.face_u)
+        _set_skin(self.face, self.face_u, self._skin)
         _set_deformation(self.face, self.face_u, self._deformation)
         self._bind_classes(self.gpu.vao_for(self.face.id), self.face)
         if self.still is not None:  # made already (a still frame was drawn): its class build
@@ -149,11 +173,17 @@ class Renderer:
 
     def _make_still(self) -> None:
         """The still-frame parts: the PRE_DEFORMED face program, the feedback program, the captured buffer."""
-        self.feedback = self.programs.feedback("deform_tf.vert", ["tf_position", "tf_normal"])
+        skin = self._skin is not None
+        self.feedback = self.programs.feedback(
+            "deform_tf.vert", ["tf_position", "tf_normal", *(["tf_lines"] if skin else [])],
+            {"WRINKLES": 1} if skin else None)
         self.feedback_u = Uniforms(self.feedback)
         _bind_units(self.feedback, self.feedback_u)
-        # deformed position + normal per render vertex (24 bytes), read by the still program's VAO
-        self._deformed = _buffer(np.zeros((self.gpu.vertex_count, 6), np.float32), gl.GL_DYNAMIC_COPY)
+        _set_skin(self.feedback, self.feedback_u, self._skin)
+        # deformed position + normal per render vertex (24 bytes; + the 4 skin-line weights with wrinkles, 40),
+        # read by the still program's VAO
+        self._deformed = _buffer(np.zeros((self.gpu.vertex_count, 10 if skin else 6), np.float32),
+                                 gl.GL_DYNAMIC_COPY)
         self._make_still_program()
 
     def _make_still_program(self) -> None:
@@ -161,13 +191,20 @@ class Renderer:
         self.still = self.programs.get("face.vert", "face.frag", defines)
         self.still_u = Uniforms(self.still)
         _bind_units(self.still, self.still_u)
+        _set_skin(self.still, self.still_u, self._skin)
         self._still_vao = self.gpu.vao_for(self.still.id)
         gl.glBindVertexArray(self._still_vao)
         gl.glBindBuffer(gl.GL_ARRAY_BUFFER, self._deformed)
-        for name, offset in ((b"a_position", 0), (b"a_normal", 12)):
+        skin = self._skin is not None
+        stride = 40 if skin else 24
+        for name, offset, size in ((b"a_position", 0, 3), (b"a_normal", 12, 3), (b"a_lines", 24, 4)):
             loc = gl.glGetAttribLocation(self.still.id, name)
             if loc >= 0:
-                gl.glVertexAttribPointer(loc, 3, gl.GL_FLOAT, gl.GL_FALSE, 24, ctypes.c_void_p(offset))
+                gl.glEnableVertexAttribArray(loc)
+                gl.glVertexAttribPointer(loc, size, gl.GL_FLOAT, gl.GL_FALSE, stride, ctypes.c_void_p(offset))
+        loc = gl.glGetAttribLocation(self.still.id, b"a_rest")
+        if loc >= 0:  # the lines stay fixed to the skin: their phase comes from the rest position
+            self.gpu.bind_rest(loc)
         gl.glBindVertexArray(0)
         if self._class_buffer:
             self._bind_classes(self._still_vao, self.still)
@@ -217,6 +254,9 @@ class Renderer:
             return
         if self.still is None:
             self._make_still()
+        if self.feedback.user is not self:  # another renderer's mesh constants may be in it (a shared cache)
+            _set_skin(self.feedback, self.feedback_u, self._skin)
+            self.feedback.user = self
         _set_deformation(self.feedback, self.feedback_u, self._deformation)
         self.feedback.use()
         self.gpu.bind_influence(INFLUENCE_UNIT)
@@ -274,11 +314,17 @@ class Renderer:
             program, self._u, vao = self.still, self.still_u, self._still_vao
         self._moved = False  # until set_deformation sees new values
         if program.user is not self:  # another renderer's values may be in it (a shared ProgramCache)
+            _set_skin(program, self._u, self._skin)
             _set_deformation(program, self._u, self._deformation)
             program.user = self
         program.use()
         self._u.mat4("u_view", view)
         self._u.mat4("u_projection", projection)
+        if self._skin is not None:  # the skin lines' view-dependent uniforms (shaders/face.*)
+            viewport = (gl.GLint * 4)()
+            gl.glGetIntegerv(gl.GL_VIEWPORT, viewport)
+            self._u.float("u_pixels", 0.5 * float(projection[1, 1]) * viewport[3])
+            self._u.vec3s("u_skin_view", self._skin["u_skin_families"] @ np.asarray(view)[:3, :3].T)
         for name, value in self.lights.uniforms().items():  # a dozen numbers: cheaper than tracking changes
             if isinstance(value, float):
                 self._u.float(name, value)

@@ -31,7 +31,8 @@ class DeformationSystem(System):
         if state.influence is None:
             return
         if state.version != self.uploaded:
-            self.renderer.gpu.upload_influence(state.influence)
+            self.renderer.gpu.upload_influence(
+                state.influence, np.array([d.spec.wrinkles for d in deformers()], dtype=np.float32))
             self._update_overlays(app)
             self.uploaded = state.version
         highlight = app.get(RenderSettings).highlight
@@ -92,7 +93,7 @@ def add_gl_systems(app: App, programs: ProgramCache | None = None) -> Renderer:
     scene = app.get(SceneState).scene
     known = len(scene.warnings)
     renderer = Renderer(scene.mesh, scene.warnings, double_sided=scene.spec.double_sided,
-                        cache=cache_beside(scene.spec.path), programs=programs)
+                        cache=cache_beside(scene.spec.path), wrinkles=scene.spec.wrinkles, programs=programs)
     for warning in scene.warnings[known:]:  # textures that exist but cannot be read: say so, on stderr and HUD
         app.report(f"warning: {warning}")
     app.add_system(DeformationSystem(renderer))

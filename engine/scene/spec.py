@@ -14,6 +14,7 @@ from engine.core.errors import SceneError, did_you_mean
 from engine.core.schema import Ctx, Field, FileRef, check_mapping
 from engine.core.yamlio import LineDict, LineList, load_yaml
 from engine.deform.registry import LOAD_ERRORS, SECTIONS, DeformerType, Section, load_kinds, types_of
+from engine.deform.strain import Wrinkles
 from engine.face.facs import Facs
 from engine.face.library import load_facs
 from engine.geometry.mesh import AXES
@@ -32,6 +33,21 @@ TOP_FIELDS = {
     "systems": Field("str_list", "plugin systems 'module:Class' to load (run only when trusted)", default=None),
     "action_units": Field("sources", "FACS action units: a YAML file, an inline mapping, or a list of those"),
     "expressions": Field("sources", "expressions composed of action units: a file, a mapping, or a list"),
+    "wrinkles": Field("mapping", "skin lines shaded where deformers compress the skin: {enabled, strength, "
+                      "wavelength, threshold, cavity}"),
+}
+
+WRINKLE_DEFAULTS = Wrinkles()
+WRINKLE_FIELDS = {
+    "enabled": Field("bool", "shade skin lines at all (off: the plain shaders)", default=WRINKLE_DEFAULTS.enabled),
+    "strength": Field("float", "how steep the lines' sides are at full effect (a normal tilt; 0: none)",
+                      default=WRINKLE_DEFAULTS.strength, extra={"min": 0.0, "max": 4.0}),
+    "wavelength": Field("float", "spacing of the lines, as a fraction of the drawn mesh's bounding-box diagonal",
+                        default=WRINKLE_DEFAULTS.wavelength, extra={"positive": True, "max": 0.2}),
+    "threshold": Field("float", "compression (the most compressive principal strain) below which skin stays "
+                       "smooth", default=WRINKLE_DEFAULTS.threshold, extra={"min": 0.0}),
+    "cavity": Field("float", "how much the bottom of a line darkens at full effect, 0-1",
+                    default=WRINKLE_DEFAULTS.cavity, extra={"min": 0.0, "max": 1.0}),
 }
 
 MESH_FIELDS = {
@@ -72,6 +88,9 @@ COMMON_FIELDS = {
     "rate": Field("float", "contraction change per second while a key is held", default=1.0,
                   extra={"positive": True}),
     "value": Field("float", "initial contraction", default=0.0),
+    "wrinkles": Field("float", "how much of the skin compression this deformer causes draws skin lines (0: none; "
+                      "for tissue that bulges rather than folds, such as a cheek pushed up)", default=1.0,
+                      extra={"min": 0.0}),
     "spread": Field("float", "how far the skin carries the pull beyond the deformer's own edge, in scene units "
                     "(a blur along the surface; 0: none)", default=0.0, extra={"min": 0.0}),
 }
@@ -94,6 +113,7 @@ class DeformerSpec:
     value: float
     line: int
     spread: float = 0.0
+    wrinkles: float = 1.0  # scale of its skin strain in the line shading (engine.deform.strain)
 
     @property
     def type(self) -> str:
@@ -129,6 +149,7 @@ class SceneSpec:
     facs: Facs = field(default_factory=Facs)  # action units and expressions, checked against the deformers
     files: list[Path] = field(default_factory=list)  # files the deformers read (hot reload watches them)
     materials: dict[str, dict[str, Any]] = field(default_factory=dict)  # mesh.materials overrides (+ "__line__")
+    wrinkles: Wrinkles = field(default_factory=Wrinkles)  # skin-line shading (top-level 'wrinkles')
 
     def deformer(self, name: str) -> DeformerSpec | None:
         return next((d for d in self.deformers if d.name == name), None)
@@ -211,7 +232,7 @@ def deformer_spec(ctx: Ctx, node: Any, section: Section, line: int, reserved: di
     params = {k: v for k, v in values.items() if k in kind.fields or k.startswith("__")}
     params["range"] = (low, high)  # kernels that fit their falloff to the full range read it (feather: auto)
     return DeformerSpec(values["name"], kind, params, (low, high), increase, decrease,
-                        values["rate"], values["value"], node.line, values["spread"])
+                        values["rate"], values["value"], node.line, values["spread"], values["wrinkles"])
 
 
 def load_scene_spec(path: Path | str, reserved_keys: dict[str, str] | None = None) -> SceneSpec:
@@ -273,6 +294,12 @@ def load_scene_spec(path: Path | str, reserved_keys: dict[str, str] | None = Non
             cv = check_mapping(ctx, top["camera"], CAMERA_FIELDS, "'camera'")
             cam = CameraSpec(cv["yaw"], cv["pitch"], cv["distance"], cv["fov"], cv["target"])
 
+    wrinkles = Wrinkles()
+    if top["wrinkles"] is not None:
+        with ctx.attempt():
+            values = check_mapping(ctx, top["wrinkles"], WRINKLE_FIELDS, "'wrinkles'")
+            wrinkles = Wrinkles(**{k: values[k] for k in WRINKLE_FIELDS})
+
     reserved = dict(reserved_keys or {})
     deformers: list[DeformerSpec] = []
     names: dict[str, int] = {}
@@ -309,7 +336,7 @@ def load_scene_spec(path: Path | str, reserved_keys: dict[str, str] | None = Non
         select=select, double_sided=double_sided,
         lines={"mesh": doc.line_of("mesh"), **{f"mesh.{k}": v for k, v in mesh_node.key_lines.items()}},
         landmarks=landmarks, camera=cam, deformers=deformers, systems=list(systems), raw=doc,
-        facs=facs, files=_named_files(deformers), materials=materials,
+        facs=facs, files=_named_files(deformers), materials=materials, wrinkles=wrinkles,
     )
 
 

@@ -40,6 +40,9 @@ def add_parser(sub: argparse._SubParsersAction, common: argparse.ArgumentParser,
     p.add_argument("--backgrounds", metavar="FOLDER", help="photos to put behind some heads (data/dataset.yaml "
                    "backdrop.images sets how many)")
     p.add_argument("--mode", choices=("textured", "clay"), default="textured")
+    p.add_argument("--wrinkles", action="store_true",
+                   help="shade skin lines where the skin is compressed, as the editor does (the scenes' 'wrinkles'); "
+                        "off by default: ~8-10 ms more CPU per 512² image on llvmpipe")
     p.add_argument("--samples", type=int, choices=(0, 2, 4, 8), default=0,
                    help="multisampling (default 0: dataset speed; 4 for smoother edges)")
     p.add_argument("--workers", type=int, default=2, help="parallel renderers, each with its own GL context "
@@ -149,10 +152,11 @@ def run(args: argparse.Namespace) -> int:
               identities=tuple([json.dumps(d, sort_keys=True) for d in drawn] + head_labels),
               config=str(config_path.resolve()) if config_path else None, seed=args.seed, width=width,
               height=height, samples=args.samples, mode=args.mode, out=str(out.resolve()), suffix=suffix,
-              passes=passes, photos=photos)
+              passes=passes, photos=photos, wrinkles=args.wrinkles)
     inputs = "\0".join(Path(s).read_text(encoding="utf-8") for s in job.scenes[len(scenes):])
     extra = {"identities": args.identities, "heads": [str(h) for h in heads],
-             "generator": identity.generator_digest() if drawn else None}
+             "generator": identity.generator_digest() if drawn else None,
+             **({"wrinkles": True} if args.wrinkles else {})}  # a resumed run must not mix the two
     if not config.source.endswith(".yaml") and args.scene:
         print(f"mimika: sampling {config.source}")
     result = run(out, job, args.count, args.workers, manifest(job, config, inputs, extra), args.backend,

@@ -16,7 +16,7 @@ import io
 import json
 import math
 from concurrent.futures import Future, ThreadPoolExecutor
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -64,6 +64,7 @@ class Job:
     suffix: str  # ".png" or ".jpg"
     passes: tuple[str, ...] = ()
     photos: tuple[str, ...] = ()  # background photos, sorted
+    wrinkles: bool = False  # True: the scenes' skin lines (--wrinkles); False: none, whatever the scenes say
 
     def identity_of(self, index: int) -> int:
         return index % len(self.scenes)
@@ -127,6 +128,8 @@ class Head:
 
         self.scene = load_scene(job.scenes[k])
         spec = self.scene.spec
+        if not job.wrinkles:
+            spec.wrinkles = replace(spec.wrinkles, enabled=False)
         self.config: DatasetConfig = load_config(Path(job.config) if job.config else None, spec)
         self.identity = json.loads(job.identities[k])
         if renderer is None:

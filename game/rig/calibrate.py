@@ -5,7 +5,9 @@ shapes at intensity 1.0 (benchmarks/ict_fidelity.py). On another head the same f
 less, since landmarks land a little differently and a Waters cone catches more or fewer vertices. So after the
 first write the rig builds the scene, measures each muscle's reach (the 99th percentile of its displacement at
 contraction 1, density-independent) and scales its strength (and a sphincter's forward push) so that the reach,
-in template centimetres, equals the reference one in ``standard.REACH_CM``. Rotations (jaw, lids, gaze) are angles
+in template centimetres, equals the reference one in ``standard.REACH_CM``. Before that, a linear muscle's falloff
+radii written in centimetres are scaled by the muscle's length on this head over its length on ICT-FaceKit
+(``fit_falloffs``), so they stay the same fraction of the muscle. Rotations (jaw, lids, gaze) are angles
 and need no calibration. ``python -m game.rig.calibrate SCENE`` prints the table for a scene made with scale 1.
 """
 
@@ -19,10 +21,7 @@ import numpy as np
 from engine.deform.basis import ROTATE
 from engine.scene.build import Scene, load_scene
 from game.rig import standard
-
-GAIN_LIMITS = (1 / 3, 3.0)  # outside this the landmarks, not the strengths, are wrong: leave them as written
-# (Lee Perry-Smith's tall forehead needs 0.53 for the inner frontalis: a Waters pull grows with the distance from
-# its attachment)
+from game.rig.falloffs import GAIN_LIMITS
 
 
 def reaches(scene: Scene) -> dict[str, float]:
@@ -49,8 +48,9 @@ def gains(scene_path: Path, scale: float) -> dict[str, float]:
 
 
 def main(argv: list[str] | None = None) -> None:
-    ap = argparse.ArgumentParser(description="print REACH_CM for a standard-rig scene in centimetres")
-    ap.add_argument("scene", type=Path)
+    ap = argparse.ArgumentParser(description="print REACH_CM for a standard-rig scene in centimetres (REFERENCE_CM: "
+                                 "python -m game.rig.reference OBJ)")
+    ap.add_argument("scene", type=Path, help="the scene")
     args = ap.parse_args(argv)
     found = reaches(load_scene(args.scene))
     names = [s["name"] for s in standard.SIDED + standard.MIDLINE]

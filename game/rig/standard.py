@@ -91,6 +91,40 @@ SIDED: list[Spec] = [
     ]},
     {"name": "levator_nasi_R", "type": "linear", "spread": 1.5, "attachment": at("eye_R_inner", -0.03, 5.77, 3.26),
      "insertion": at("nostril_R", -3.01, 0.65, 1.07), "angle": 29.29, "strength": 0.1572, "slide": True},
+    # AU9's tissue (engine/deform/kinds/pads.py): the levator nasi and procerus lift the nose wing in one smooth
+    # field (AU9R cosine 0.911 vs noseSneer_R) and the sneer reads as nothing (the classifier, baked with exact
+    # normals: 0.06 angry at AU9 1.0; the artist's noseSneer 0.66), where the artist's also draws the inner brow
+    # and the skin between the eyes down, lifts the cheek beside the nose, raises and flares the nose wing
+    # (nostril pads out and up: there is no AU38 of its own) and deepens the fold beside it. Fitted on the hand
+    # ICT rig as brow_pads: centres greedily (matching pursuit) among the skin vertices within 3 cm of the
+    # nostril, nose bridge and tip, inner canthus and glabella, radius 0.8/1.1/1.5 cm, 16 picked, written as
+    # offsets from the nearest of those landmarks; moves by ridge least squares (lambda 1e-4) against noseSneer_R
+    # minus AU9R's muscles. AU9R 0.911 -> 0.951 (auto rig 0.904 -> 0.949); baked AU9 reads 0.67 angry, baked anger
+    # 0.47 -> 0.63; live anger, mean over intensities 0.9-1.1, 0.48 -> 0.51 on the hand ICT rig, 0.67 -> 0.71 auto.
+    # With the upper lip centre as an anchor too (0.951) a pad bulged the skin below the lower lip. Not calibrated
+    # (no REACH_CM entry): moves scale with the head
+    {"name": "nose_pads_R", "type": "pads", "pads": [
+        # the inner brow and the skin between the eyes: drawn down, a little toward the midline
+        {"center": at("glabella", -2.28, -0.33, -0.27), "radius": 1.5, "move": [0.076, -0.364, -0.102]},
+        {"center": at("glabella", -2.23, 1.37, -0.51), "radius": 1.5, "move": [0.078, -0.341, 0.097]},
+        {"center": at("glabella", -0.84, -0.81, -0.17), "radius": 1.5, "move": [0.034, -0.29, 0.013]},
+        {"center": at("eye_R_inner", -1.68, 2.32, 0.89), "radius": 1.5, "move": [0.078, -0.271, 0.024]},
+        # beside the nose below the inner canthus: the cheek lifted and carried forward
+        {"center": at("eye_R_inner", 0.14, -1.49, 0.92), "radius": 1.5, "move": [-0.012, 0.195, 0.217]},
+        {"center": at("eye_R_inner", -1.73, -2.23, 0.35), "radius": 1.5, "move": [-0.173, 0.124, 0.201]},
+        # the nose wing and nostril: up, out (flared) and forward; the dorsum beside it held down
+        {"center": at("nostril_R", -1.06, 1.56, -0.75), "radius": 1.5, "move": [-0.063, 0.343, 0.33]},
+        {"center": at("nostril_R", -0.49, -1.45, 0.31), "radius": 1.5, "move": [-0.129, 0.317, -0.084]},
+        {"center": at("nostril_R", -1.6, -1.7, -0.51), "radius": 1.5, "move": [0.053, 0.176, -0.14]},
+        {"center": at("nostril_R", 1.64, 1.41, -0.92), "radius": 1.5, "move": [0.024, 0.118, 0.074]},
+        {"center": at("nostril_R", 0.3, 0.89, 1.05), "radius": 1.5, "move": [-0.049, -0.135, 0.122]},
+        {"center": at("nostril_R", 1.02, -0.2, 0.66), "radius": 1.5, "move": [0.035, -0.124, -0.012]},
+        # the upper lip's red and the lip corner below the nose wing: held down against the levator's lift
+        {"center": at("nostril_R", 1.07, -2.78, -0.26), "radius": 1.5, "move": [0.039, -0.254, -0.078]},
+        {"center": at("nostril_R", -0.44, -2.56, -0.76), "radius": 1.5, "move": [0.05, -0.165, -0.052]},
+        {"center": at("nostril_R", -0.15, -2.83, 0.35), "radius": 1.1, "move": [-0.02, -0.358, -0.014]},
+        {"center": at("nostril_R", -2.45, -1.27, -1.13), "radius": 1.5, "move": [0.12, -0.242, -0.005]},
+    ]},
     # origin on the infraorbital margin below the eye, insertion in the upper lip lateral to the philtrum
     {"name": "levator_labii_R", "type": "linear", "spread": 1.0, "attachment": at("eye_R_center", 0.0, -1.1, 1.3),
      "insertion": at("upper_lip_center", -2.01, 0.37, -0.77), "angle": 24.5, "falloff_start": 4.87,
@@ -109,8 +143,11 @@ SIDED: list[Spec] = [
     # -> 0.939 (ratio 1.15 -> 1.09, the corner 0.95x -> 0.98x); the full effect reaches past the insertion.
     # Spreads 0 and 1 cm, refitted, gave 0.936 and 0.935, and 1 cm flattened the cheek's bulge with the crease:
     # the FER classifier (benchmarks/expression_reading.py) read joy, live on this rig at intensities 0.8-1.1,
-    # 0.15-0.30 (linear edge 0.27-0.60, no spread 0.24-0.57, 0.5 cm 0.42-0.61)
-    {"name": "zygomatic_major_R", "type": "linear", "spread": 0.5,
+    # 0.15-0.30 (linear edge 0.27-0.60, no spread 0.24-0.57, 0.5 cm 0.42-0.61). No skin lines from it or the smile
+    # pads ('wrinkles: 0'): the cheek they push up bulges; shaded as compression it drew lines across the whole
+    # cheek (the bundled head's joy read 0.57 with them, looked aged), while the crow's feet come from the
+    # orbicularis oculi
+    {"name": "zygomatic_major_R", "type": "linear", "spread": 0.5, "wrinkles": 0,
      "attachment": at("zygomatic_origin_R", -1.86, 2.19, -3.25),
      "insertion": at("lip_corner_R", -0.71, 0.49, -1.39), "angle": 23.44, "falloff_start": 8.84,
      "falloff_end": 11.48, "strength": 0.1801, "edge": "smooth"},
@@ -145,7 +182,7 @@ SIDED: list[Spec] = [
     # baked (auto rig 0.72 -> 0.88, 0.50 -> 0.91). 16 pads fitted the lower lip's sides too (AU12R 0.961) but read
     # worse (0.61 live, 0.88 baked). No spread: it would blur the fold. Not calibrated (no REACH_CM entry): moves
     # scale with the head
-    {"name": "smile_pads_R", "type": "pads", "pads": [
+    {"name": "smile_pads_R", "type": "pads", "wrinkles": 0, "pads": [
         # the cheek lateral to the fold: pushed up, out and forward into the round of the smile
         {"center": at("cheek_R", -0.46, 2.38, -0.35), "radius": 2.5, "move": [-0.217, 0.405, 0.105]},
         {"center": at("cheek_R", -2.17, 1.54, -1.71), "radius": 2.5, "move": [-0.265, 0.372, 0.148]},
@@ -175,6 +212,38 @@ SIDED: list[Spec] = [
     {"name": "depressor_labii_R", "type": "linear", "spread": 1.0, "attachment": at("chin", -1.79, -1.78, -2.47),
      "insertion": at("lower_lip_center", -0.86, 0.07, -0.34), "angle": 23.85, "falloff_start": 3.64,
      "falloff_end": 7.32, "strength": 0.1765, "slide": True},
+    # AU23 (lip tightener): the lips pressed flat and thinned, the lower lip and chin pushed up into the upper lip,
+    # which is drawn down and back (ICT's mouthPress, the benchmark's AU23). The orbicularis-oris sphincter it
+    # fired before narrowed and pushed the mouth forward into a pout (cosine 0.18 vs mouthPress, -0.57 vs
+    # mouthRollLower+Upper). Fitted on the hand ICT rig: centres greedily (matching pursuit) among the skin
+    # vertices within 3 cm of the lip centres, corner, mouth centre and chin, radius 0.8/1.1/1.5/2.2 cm, 16
+    # picked, written as offsets from the nearest of those landmarks; moves by ridge least squares (lambda 1e-4)
+    # against mouthPress_R alone. AU23 (both sides) 0.18 -> 0.874, ratio 1.52 -> 0.86; anger's mouth (AU23 0.5,
+    # AU24 0.4, AU17 0.3 vs its ARKit shapes) 0.728 -> 0.911. The classifier reads pressed lips as less angry, the
+    # artist's too (baked: browDown, eyeSquint, eyeWide and noseSneer alone 0.56, with the mouth 0.39): live anger,
+    # mean over intensities 0.9-1.1 with the nose pads, 0.51 -> 0.39 on the hand ICT rig, 0.71 -> 0.60 auto. Not
+    # calibrated (no REACH_CM entry): moves scale with the head
+    {"name": "lip_press_R", "type": "pads", "pads": [
+        # the lower lip, the skin below it and the chin: pushed up into the upper lip and a little forward
+        {"center": at("lip_corner_R", 0.72, -1.28, 0.45), "radius": 2.2, "move": [-0.027, 0.295, 0.197]},
+        {"center": at("lip_corner_R", -0.86, -2.07, -1.0), "radius": 2.2, "move": [0.042, 0.345, 0.223]},
+        {"center": at("lower_lip_center", 0.23, -0.97, -0.63), "radius": 2.2, "move": [0.007, 0.167, 0.104]},
+        {"center": at("lower_lip_center", -0.65, 0.28, 0.04), "radius": 1.5, "move": [-0.004, 0.131, 0.059]},
+        {"center": at("chin", -1.54, 0.31, -0.16), "radius": 2.2, "move": [0.027, 0.433, 0.178]},
+        {"center": at("chin", -1.66, -0.44, -2.36), "radius": 2.2, "move": [-0.018, 0.138, 0.24]},
+        {"center": at("chin", 0.4, 0.01, 0.0), "radius": 2.2, "move": [-0.008, 0.149, 0.081]},
+        # the lip corner and the cheek beside it: lifted a little with the lower lip, not drawn in
+        {"center": at("lip_corner_R", -0.9, 1.62, -0.26), "radius": 2.2, "move": [-0.089, 0.089, 0.156]},
+        {"center": at("lip_corner_R", 0.25, 0.07, -0.39), "radius": 2.2, "move": [0.032, 0.089, 0.005]},
+        {"center": at("lip_corner_R", -1.87, -0.1, -1.3), "radius": 2.2, "move": [-0.086, 0.112, 0.06]},
+        # the upper lip: its red drawn down and back (thinned), the skin above it forward, under the nose back
+        {"center": at("upper_lip_center", -1.53, -0.24, -0.5), "radius": 1.5, "move": [0.089, -0.041, -0.11]},
+        {"center": at("upper_lip_center", 0.0, -0.44, -0.06), "radius": 1.1, "move": [-0.002, -0.058, -0.092]},
+        {"center": at("upper_lip_center", 0.0, 0.48, -0.27), "radius": 1.5, "move": [-0.001, -0.051, 0.065]},
+        {"center": at("upper_lip_center", -1.6, 0.6, -0.82), "radius": 1.5, "move": [0.025, 0.015, 0.233]},
+        {"center": at("upper_lip_center", -1.04, 2.76, -0.46), "radius": 2.2, "move": [-0.003, -0.024, -0.092]},
+        {"center": at("upper_lip_center", 0.0, 2.57, 1.25), "radius": 2.2, "move": [0.002, -0.043, -0.054]},
+    ]},
     {"name": "lid_upper_R", "type": "eyelid", "center": "eye_R_center", "lid": "lid_R_upper",
      "closed_at": at("lid_R_lower", 0.0, 0.1, 0.0), "radius": "eye_radius",
      "range": [-0.6, 1.0], "overshoot": 1.14, "margin": 45.45, "hold": 0.06, "reach": 24.52, "shell": 2.1,

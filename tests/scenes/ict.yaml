@@ -234,6 +234,44 @@ muscles:
     angle: 29.29
     strength: 0.1572
     slide: true
+  - name: nose_pads_R
+    type: pads
+    pads:
+      - {center: {at: glabella, offset: [-2.28, -0.33, -0.27]}, radius: 1.5, move: [0.076, -0.364, -0.102]}
+      - {center: {at: glabella, offset: [-2.23, 1.37, -0.51]}, radius: 1.5, move: [0.078, -0.341, 0.097]}
+      - {center: {at: glabella, offset: [-0.84, -0.81, -0.17]}, radius: 1.5, move: [0.034, -0.29, 0.013]}
+      - {center: {at: eye_R_inner, offset: [-1.68, 2.32, 0.89]}, radius: 1.5, move: [0.078, -0.271, 0.024]}
+      - {center: {at: eye_R_inner, offset: [0.14, -1.49, 0.92]}, radius: 1.5, move: [-0.012, 0.195, 0.217]}
+      - {center: {at: eye_R_inner, offset: [-1.73, -2.23, 0.35]}, radius: 1.5, move: [-0.173, 0.124, 0.201]}
+      - {center: {at: nostril_R, offset: [-1.06, 1.56, -0.75]}, radius: 1.5, move: [-0.063, 0.343, 0.33]}
+      - {center: {at: nostril_R, offset: [-0.49, -1.45, 0.31]}, radius: 1.5, move: [-0.129, 0.317, -0.084]}
+      - {center: {at: nostril_R, offset: [-1.6, -1.7, -0.51]}, radius: 1.5, move: [0.053, 0.176, -0.14]}
+      - {center: {at: nostril_R, offset: [1.64, 1.41, -0.92]}, radius: 1.5, move: [0.024, 0.118, 0.074]}
+      - {center: {at: nostril_R, offset: [0.3, 0.89, 1.05]}, radius: 1.5, move: [-0.049, -0.135, 0.122]}
+      - {center: {at: nostril_R, offset: [1.02, -0.2, 0.66]}, radius: 1.5, move: [0.035, -0.124, -0.012]}
+      - {center: {at: nostril_R, offset: [1.07, -2.78, -0.26]}, radius: 1.5, move: [0.039, -0.254, -0.078]}
+      - {center: {at: nostril_R, offset: [-0.44, -2.56, -0.76]}, radius: 1.5, move: [0.05, -0.165, -0.052]}
+      - {center: {at: nostril_R, offset: [-0.15, -2.83, 0.35]}, radius: 1.1, move: [-0.02, -0.358, -0.014]}
+      - {center: {at: nostril_R, offset: [-2.45, -1.27, -1.13]}, radius: 1.5, move: [0.12, -0.242, -0.005]}
+  - name: nose_pads_L
+    type: pads
+    pads:
+      - {center: {at: glabella, offset: [2.28, -0.33, -0.27]}, radius: 1.5, move: [-0.076, -0.364, -0.102]}
+      - {center: {at: glabella, offset: [2.23, 1.37, -0.51]}, radius: 1.5, move: [-0.078, -0.341, 0.097]}
+      - {center: {at: glabella, offset: [0.84, -0.81, -0.17]}, radius: 1.5, move: [-0.034, -0.29, 0.013]}
+      - {center: {at: eye_L_inner, offset: [1.68, 2.32, 0.89]}, radius: 1.5, move: [-0.078, -0.271, 0.024]}
+      - {center: {at: eye_L_inner, offset: [-0.14, -1.49, 0.92]}, radius: 1.5, move: [0.012, 0.195, 0.217]}
+      - {center: {at: eye_L_inner, offset: [1.73, -2.23, 0.35]}, radius: 1.5, move: [0.173, 0.124, 0.201]}
+      - {center: {at: nostril_L, offset: [1.06, 1.56, -0.75]}, radius: 1.5, move: [0.063, 0.343, 0.33]}
+      - {center: {at: nostril_L, offset: [0.49, -1.45, 0.31]}, radius: 1.5, move: [0.129, 0.317, -0.084]}
+      - {center: {at: nostril_L, offset: [1.6, -1.7, -0.51]}, radius: 1.5, move: [-0.053, 0.176, -0.14]}
+      - {center: {at: nostril_L, offset: [-1.64, 1.41, -0.92]}, radius: 1.5, move: [-0.024, 0.118, 0.074]}
+      - {center: {at: nostril_L, offset: [-0.3, 0.89, 1.05]}, radius: 1.5, move: [0.049, -0.135, 0.122]}
+      - {center: {at: nostril_L, offset: [-1.02, -0.2, 0.66]}, radius: 1.5, move: [-0.035, -0.124, -0.012]}
+      - {center: {at: nostril_L, offset: [-1.07, -2.78, -0.26]}, radius: 1.5, move: [-0.039, -0.254, -0.078]}
+      - {center: {at: nostril_L, offset: [0.44, -2.56, -0.76]}, radius: 1.5, move: [-0.05, -0.165, -0.052]}
+      - {center: {at: nostril_L, offset: [0.15, -2.83, 0.35]}, radius: 1.1, move: [0.02, -0.358, -0.014]}
+      - {center: {at: nostril_L, offset: [2.45, -1.27, -1.13]}, radius: 1.5, move: [-0.12, -0.242, -0.005]}
   - name: levator_labii_R
     type: linear
     spread: 1
@@ -273,6 +311,7 @@ muscles:
   - name: zygomatic_major_R
     type: linear
     spread: 0.5
+    wrinkles: 0
     attachment: {at: zygomatic_origin_R, offset: [-1.86, 2.19, -3.25]}
     insertion: {at: lip_corner_R, offset: [-0.71, 0.49, -1.39]}
     angle: 23.44
@@ -283,6 +322,7 @@ muscles:
   - name: zygomatic_major_L
     type: linear
     spread: 0.5
+    wrinkles: 0
     attachment: {at: zygomatic_origin_L, offset: [1.86, 2.19, -3.25]}
     insertion: {at: lip_corner_L, offset: [0.71, 0.49, -1.39]}
     angle: 23.44
@@ -306,6 +346,7 @@ muscles:
       - {center: {at: upper_lip_center, offset: [0.3, -0.45, 0]}, radius: 1.5, move: [0.163, 0.3, -0.135]}
   - name: smile_pads_R
     type: pads
+    wrinkles: 0
     pads:
       - {center: {at: cheek_R, offset: [-0.46, 2.38, -0.35]}, radius: 2.5, move: [-0.217, 0.405, 0.105]}
       - {center: {at: cheek_R, offset: [-2.17, 1.54, -1.71]}, radius: 2.5, move: [-0.265, 0.372, 0.148]}
@@ -321,6 +362,7 @@ muscles:
       - {center: {at: upper_lip_center, offset: [-1.03, -0.13, -0.23]}, radius: 1.2, move: [-0.221, 0.037, -0.116]}
   - name: smile_pads_L
     type: pads
+    wrinkles: 0
     pads:
       - {center: {at: cheek_L, offset: [0.46, 2.38, -0.35]}, radius: 2.5, move: [0.217, 0.405, 0.105]}
       - {center: {at: cheek_L, offset: [2.17, 1.54, -1.71]}, radius: 2.5, move: [0.265, 0.372, 0.148]}
@@ -396,6 +438,44 @@ muscles:
     falloff_end: 7.32
     strength: 0.1765
     slide: true
+  - name: lip_press_R
+    type: pads
+    pads:
+      - {center: {at: lip_corner_R, offset: [0.72, -1.28, 0.45]}, radius: 2.2, move: [-0.027, 0.295, 0.197]}
+      - {center: {at: lip_corner_R, offset: [-0.86, -2.07, -1]}, radius: 2.2, move: [0.042, 0.345, 0.223]}
+      - {center: {at: lower_lip_center, offset: [0.23, -0.97, -0.63]}, radius: 2.2, move: [0.007, 0.167, 0.104]}
+      - {center: {at: lower_lip_center, offset: [-0.65, 0.28, 0.04]}, radius: 1.5, move: [-0.004, 0.131, 0.059]}
+      - {center: {at: chin, offset: [-1.54, 0.31, -0.16]}, radius: 2.2, move: [0.027, 0.433, 0.178]}
+      - {center: {at: chin, offset: [-1.66, -0.44, -2.36]}, radius: 2.2, move: [-0.018, 0.138, 0.24]}
+      - {center: {at: chin, offset: [0.4, 0.01, 0]}, radius: 2.2, move: [-0.008, 0.149, 0.081]}
+      - {center: {at: lip_corner_R, offset: [-0.9, 1.62, -0.26]}, radius: 2.2, move: [-0.089, 0.089, 0.156]}
+      - {center: {at: lip_corner_R, offset: [0.25, 0.07, -0.39]}, radius: 2.2, move: [0.032, 0.089, 0.005]}
+      - {center: {at: lip_corner_R, offset: [-1.87, -0.1, -1.3]}, radius: 2.2, move: [-0.086, 0.112, 0.06]}
+      - {center: {at: upper_lip_center, offset: [-1.53, -0.24, -0.5]}, radius: 1.5, move: [0.089, -0.041, -0.11]}
+      - {center: {at: upper_lip_center, offset: [0, -0.44, -0.06]}, radius: 1.1, move: [-0.002, -0.058, -0.092]}
+      - {center: {at: upper_lip_center, offset: [0, 0.48, -0.27]}, radius: 1.5, move: [-0.001, -0.051, 0.065]}
+      - {center: {at: upper_lip_center, offset: [-1.6, 0.6, -0.82]}, radius: 1.5, move: [0.025, 0.015, 0.233]}
+      - {center: {at: upper_lip_center, offset: [-1.04, 2.76, -0.46]}, radius: 2.2, move: [-0.003, -0.024, -0.092]}
+      - {center: {at: upper_lip_center, offset: [0, 2.57, 1.25]}, radius: 2.2, move: [0.002, -0.043, -0.054]}
+  - name: lip_press_L
+    type: pads
+    pads:
+      - {center: {at: lip_corner_L, offset: [-0.72, -1.28, 0.45]}, radius: 2.2, move: [0.027, 0.295, 0.197]}
+      - {center: {at: lip_corner_L, offset: [0.86, -2.07, -1]}, radius: 2.2, move: [-0.042, 0.345, 0.223]}
+      - {center: {at: lower_lip_center, offset: [-0.23, -0.97, -0.63]}, radius: 2.2, move: [-0.007, 0.167, 0.104]}
+      - {center: {at: lower_lip_center, offset: [0.65, 0.28, 0.04]}, radius: 1.5, move: [0.004, 0.131, 0.059]}
+      - {center: {at: chin, offset: [1.54, 0.31, -0.16]}, radius: 2.2, move: [-0.027, 0.433, 0.178]}
+      - {center: {at: chin, offset: [1.66, -0.44, -2.36]}, radius: 2.2, move: [0.018, 0.138, 0.24]}
+      - {center: {at: chin, offset: [-0.4, 0.01, 0]}, radius: 2.2, move: [0.008, 0.149, 0.081]}
+      - {center: {at: lip_corner_L, offset: [0.9, 1.62, -0.26]}, radius: 2.2, move: [0.089, 0.089, 0.156]}
+      - {center: {at: lip_corner_L, offset: [-0.25, 0.07, -0.39]}, radius: 2.2, move: [-0.032, 0.089, 0.005]}
+      - {center: {at: lip_corner_L, offset: [1.87, -0.1, -1.3]}, radius: 2.2, move: [0.086, 0.112, 0.06]}
+      - {center: {at: upper_lip_center, offset: [1.53, -0.24, -0.5]}, radius: 1.5, move: [-0.089, -0.041, -0.11]}
+      - {center: {at: upper_lip_center, offset: [0, -0.44, -0.06]}, radius: 1.1, move: [0.002, -0.058, -0.092]}
+      - {center: {at: upper_lip_center, offset: [0, 0.48, -0.27]}, radius: 1.5, move: [0.001, -0.051, 0.065]}
+      - {center: {at: upper_lip_center, offset: [1.6, 0.6, -0.82]}, radius: 1.5, move: [-0.025, 0.015, 0.233]}
+      - {center: {at: upper_lip_center, offset: [1.04, 2.76, -0.46]}, radius: 2.2, move: [0.003, -0.024, -0.092]}
+      - {center: {at: upper_lip_center, offset: [0, 2.57, 1.25]}, radius: 2.2, move: [-0.002, -0.043, -0.054]}
   - name: lid_upper_R
     type: eyelid
     center: eye_R_center
