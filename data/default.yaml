@@ -389,12 +389,14 @@ muscles:
     strength: 0.2173
   - name: risorius_R
     type: linear
+    wrinkles: 0
     attachment: {at: lip_corner_R, offset: [-5.2, -1.39, -4.49]}
     insertion: {at: lip_corner_R, offset: [-0.3, -0.17, -0.86]}
     angle: 19.9
     strength: 0.1511
   - name: risorius_L
     type: linear
+    wrinkles: 0
     attachment: {at: lip_corner_L, offset: [5.2, -1.39, -4.49]}
     insertion: {at: lip_corner_L, offset: [0.3, -0.17, -0.86]}
     angle: 19.9

@@ -13,7 +13,10 @@ import pytest
 from engine.deform import strain as st
 from engine.scene.build import load_scene
 from tests.conftest import DEFAULT_SCENE, SCENES
-from tests.helpers import grid_scene
+from tests.helpers import GRID_SCENE, grid_scene
+
+# zones draw no lines unless asked (their hard-edged selections compress the skin only where they end)
+WRINKLED_GRID = GRID_SCENE.replace("    shape: ", "    wrinkles: 1\n    shape: ")
 
 
 def test_triangle_strain_of_a_uniform_gradient_is_exact():
@@ -66,7 +69,7 @@ strain sum and everything line_weights makes of it."""
 
 @pytest.mark.parametrize("scene_name", ["grid", "makehuman.yaml"])
 def test_gpu_strain_equals_the_twin(gl_window, tmp_path, scene_name):
-    scene = load_scene(grid_scene(tmp_path) if scene_name == "grid" else SCENES / scene_name)
+    scene = load_scene(grid_scene(tmp_path, WRINKLED_GRID) if scene_name == "grid" else SCENES / scene_name)
     rng = np.random.default_rng(3)
     contractions = np.array([rng.uniform(*d.range) for d in scene.spec.deformers])
     gpu, cpu = _feedback(scene, contractions)
@@ -155,3 +158,17 @@ def test_no_wrinkles_option_turns_the_scene_lines_off(tmp_path):
     assert scene.spec.wrinkles.enabled
     parse_view(parser.parse_args(["--no-wrinkles"]), scene)
     assert not scene.spec.wrinkles.enabled
+
+
+def test_zones_draw_no_lines_unless_asked_and_muscles_do(tmp_path):
+    """A zone's 'wrinkles' defaults to 0 (the thesis' lip-corner triangle drew rings where it ends), a muscle's to
+    1; the standard rig turns them off for the tissue that bulges (zygomatic, smile pads) and the lip stretch."""
+    from engine.scene.spec import load_scene_spec
+
+    assert [d.wrinkles for d in load_scene_spec(grid_scene(tmp_path)).deformers] == [0.0, 0.0, 0.0]
+    assert [d.wrinkles for d in load_scene_spec(grid_scene(tmp_path, WRINKLED_GRID)).deformers] == [1.0, 1.0, 1.0]
+    spec = load_scene_spec(DEFAULT_SCENE)
+    off = {d.name for d in spec.deformers if d.wrinkles == 0.0}
+    assert off == {d.name for d in spec.deformers if d.kind.section.name == "zones"} | {
+        f"{m}_{s}" for m in ("zygomatic_major", "smile_pads", "risorius") for s in "RL"}
+    assert all(d.wrinkles == 1.0 for d in spec.deformers if d.name not in off)

@@ -13,7 +13,7 @@ from engine.core import keys as keynames
 from engine.core.errors import SceneError, did_you_mean
 from engine.core.schema import Ctx, Field, FileRef, check_mapping
 from engine.core.yamlio import LineDict, LineList, load_yaml
-from engine.deform.registry import LOAD_ERRORS, SECTIONS, DeformerType, Section, load_kinds, types_of
+from engine.deform.registry import LOAD_ERRORS, SECTIONS, ZONES, DeformerType, Section, load_kinds, types_of
 from engine.deform.strain import Wrinkles
 from engine.face.facs import Facs
 from engine.face.library import load_facs
@@ -89,8 +89,8 @@ COMMON_FIELDS = {
                   extra={"positive": True}),
     "value": Field("float", "initial contraction", default=0.0),
     "wrinkles": Field("float", "how much of the skin compression this deformer causes draws skin lines (0: none; "
-                      "for tissue that bulges rather than folds, such as a cheek pushed up)", default=1.0,
-                      extra={"min": 0.0}),
+                      "for tissue that bulges rather than folds, such as a cheek pushed up; default 1 for muscles, "
+                      "0 for zones, whose hard-edged selections compress only where they end)", extra={"min": 0.0}),
     "spread": Field("float", "how far the skin carries the pull beyond the deformer's own edge, in scene units "
                     "(a blur along the surface; 0: none)", default=0.0, extra={"min": 0.0}),
 }
@@ -232,7 +232,8 @@ def deformer_spec(ctx: Ctx, node: Any, section: Section, line: int, reserved: di
     params = {k: v for k, v in values.items() if k in kind.fields or k.startswith("__")}
     params["range"] = (low, high)  # kernels that fit their falloff to the full range read it (feather: auto)
     return DeformerSpec(values["name"], kind, params, (low, high), increase, decrease,
-                        values["rate"], values["value"], node.line, values["spread"], values["wrinkles"])
+                        values["rate"], values["value"], node.line, values["spread"],
+                        values["wrinkles"] if values["wrinkles"] is not None else float(section is not ZONES))
 
 
 def load_scene_spec(path: Path | str, reserved_keys: dict[str, str] | None = None) -> SceneSpec:

@@ -203,7 +203,9 @@ SIDED: list[Spec] = [
     {"name": "buccinator_R", "type": "linear", "spread": 0.5,
      "attachment": at("lip_corner_R", -0.81, 2.04, -3.48),
      "insertion": at("lip_corner_R", -0.04, -0.62, -0.18), "angle": 24.97, "strength": 0.233},
-    {"name": "risorius_R", "type": "linear",
+    # no skin lines ('wrinkles: 0'): its lateral pull compressed the lower cheek into diagonal lines from the lip
+    # corner to the jaw in fear (AU20 1.0), heavy on every head, which the artist's fear and real lip stretching lack
+    {"name": "risorius_R", "type": "linear", "wrinkles": 0,
      "attachment": at("lip_corner_R", -5.2, -1.39, -4.49),
      "insertion": at("lip_corner_R", -0.3, -0.17, -0.86), "angle": 19.9, "strength": 0.1475},
     {"name": "depressor_anguli_R", "type": "linear", "spread": 1.5, "attachment": at("chin", -5.14, -2.7, -3.23),
