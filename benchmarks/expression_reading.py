@@ -60,6 +60,16 @@ rig at intensities 0.9-1.1 reads 0.68-0.80), so a difference of a few hundredths
 comparison with the artist's shapes is docs/fidelity.md. The Lee Perry-Smith scan has its eyes closed and its own
 neutral shading in the texture, which moves no muscle can change. The auto-rigged heads' cameras frame the
 face closer than the hand scenes' (the rig aims them at the face), so their neutral baselines differ.
+
+The renders draw skin lines where the skin is compressed (docs/scene-format.md, "Wrinkles"), as `mimika render`
+does. Against the table before them (which also lacked the rig's nose pads for AU9, pressed lips for AU23 and
+falloffs that follow each head), readings rose: the default head's surprise 0.35 → 0.69 (it read fear),
+MakeHuman's anger 0.05 → 0.56 and sadness 0.14 → 0.37, the ICT rigs' anger 0.31 → 0.47 (hand) and 0.62 → 0.74
+(auto), sadness 0.80 → 0.87 and 0.66 → 0.73. The crow's feet are drawn at half strength (the orbital
+orbicularis' `wrinkles: 0.5`): at full strength they lined ICT's lower lids and cheeks and its joy read 0.58. The
+default head's joy fell, 0.82 → 0.64, and not from the lines: without them it reads 0.61 / 0.71 / 0.66 at
+intensities 0.9 / 1.0 / 1.1, the previous rig 0.70 / 0.82 / 0.73; the new falloffs gave its levator labii (AU10,
+0.25 in joy) 9 % more reach and its zygomatic 5 % less, which brought AU10 to the artist's at the landmarks.
 """
 
 

@@ -178,6 +178,7 @@ muscles:
   - name: orbicularis_oculi_R
     type: sphincter
     spread: 0.5
+    wrinkles: 0.5
     center: {at: eye_R_center, offset: [-2.06, -0.02, -0.05]}
     width: 6.8
     height: 21.25
@@ -191,6 +192,7 @@ muscles:
   - name: orbicularis_oculi_L
     type: sphincter
     spread: 0.5
+    wrinkles: 0.5
     center: {at: eye_L_center, offset: [2.06, -0.02, -0.05]}
     width: 6.8
     height: 21.25

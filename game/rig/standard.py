@@ -72,8 +72,12 @@ SIDED: list[Spec] = [
         {"center": at("brow_R_outer", 0.82, -2.43, 0.44), "radius": 1.5, "move": [-0.073, 0.025, -0.037]},
     ]},
     # orbital part: the arc below the eye mostly rises as it shortens (sideways 0.05), pushing the cheek up and
-    # a little forward; 'smooth' so its rim leaves no crease on the cheek
-    {"name": "orbicularis_oculi_R", "type": "sphincter", "spread": 0.5,
+    # a little forward; 'smooth' so its rim leaves no crease on the cheek. Its crow's feet at half strength
+    # ('wrinkles: 0.5'): at full strength they lined the whole lower lid and cheek of ICT's joy, which the FER
+    # classifier (benchmarks/expression_reading.py) then read happy 0.52 / 0.58 / 0.78 at intensities 0.9 / 1.0 /
+    # 1.1, against 0.67 / 0.84 / 0.85 at half and 0.68 / 0.80 / 0.70 without lines (the bundled head: 0.65 / 0.58
+    # / 0.65 and 0.39 / 0.64 / 0.70, within its noise)
+    {"name": "orbicularis_oculi_R", "type": "sphincter", "spread": 0.5, "wrinkles": 0.5,
      "center": at("eye_R_center", -2.06, -0.02, -0.05), "width": 6.8, "height": 21.25, "depth": 5.05,
      "inner": 0.0, "strength": 0.3761, "protrude": 0.3419, "sector": [149.15, 342.73], "sideways": 0.02,
      "profile": "smooth"},
