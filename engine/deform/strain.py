@@ -20,6 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from engine.deform.basis import ADD, BLEND, ROTATE
+from engine.deform.evaluate import _contractions
 from engine.deform.influence import Influence
 
 # The line families (shaders/deform.glsl line_weights): plane normals in the mesh frame (right, up, front). Lines
@@ -166,9 +167,7 @@ def evaluate_strain(influence: Influence, strains: np.ndarray, contractions: np.
     """The numpy twin of deform.glsl's strain sum: (P, 3) frame components for these contractions, ADD entries
     summed, BLEND ones averaged with weights |c| as their displacement is (thesis eq. 3.1)."""
     size = len(influence.span)
-    c = np.zeros(max(influence.deformers, 1))
-    given = np.asarray(contractions, dtype=np.float64)
-    c[: min(len(c), len(given))] = given[: len(c)]
+    c = _contractions(influence, contractions)  # padded or cut to the deformers, as the displacement twin's
     pos = influence.position.astype(np.int64)
     cm = c[influence.deformer.astype(np.int64)]
     e = strains.astype(np.float64)

@@ -186,7 +186,8 @@ def head_labels(scene: Scene, config: DatasetConfig, frame: HeadFrame) -> tuple[
     curves = _curves()
     placed = all(isinstance(spec.landmarks.get(n), tuple) for n in needed_landmarks(curves))
     parts = sorted(mesh.part_positions.items())
-    key = key_of(b"dataset-head-1", *(source_digest(m.__file__) or "" for m in _LABEL_MODULES), repr(curves),
+    codes = [source_digest(m.__file__) for m in _LABEL_MODULES]
+    key = key_of(b"dataset-head-1", *(code or "" for code in codes), repr(curves),
                  repr(config.classes), repr(sorted(frame.landmarks.items())), frame.axes, frame.units_per_cm,
                  repr(objects), placed, mesh.rest, mesh.vertex_pos, mesh.vertex_uv, repr([n for n, _ in parts]),
                  *[a for _, a in parts])
@@ -195,8 +196,7 @@ def head_labels(scene: Scene, config: DatasetConfig, frame: HeadFrame) -> tuple[
         points = locate(curves, mesh, frame, objects) if placed else np.zeros(0, np.int64)
         return {"landmarks": points, "classes": vertex_classes(config.classes, mesh, frame)}
 
-    digests_known = all(source_digest(m.__file__) for m in _LABEL_MODULES)
-    found = cached(cache_beside(spec.path) if digests_known else None, key, compute)
+    found = cached(cache_beside(spec.path) if all(codes) else None, key, compute)
     return (found["landmarks"] if placed else None), found["classes"]
 
 

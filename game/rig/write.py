@@ -14,6 +14,7 @@ import yaml
 from engine.core.yamlio import atomic_write_bytes
 from game import DEFAULT_SCENE, ROOT
 from game.rig import standard
+from game.rig.falloffs import fit_falloffs
 
 FACS = ROOT / "data" / "facs.yaml"
 
@@ -123,8 +124,6 @@ def scene_text(rig: Rig, scene_path: Path, landmarks_path: Path, facs_path: Path
               "EYE_L": rig.parts.eyes.get("L", [])}
     muscles = standard.rig(rig.scale, groups, bool(rig.parts.eyes.get("R") and rig.parts.eyes.get("L")), rig.frame,
                            rig.gains)
-    from game.rig.falloffs import fit_falloffs
-
     fit_falloffs(muscles, rig.landmarks, rig.scale)
     base = scene_path.parent
 
