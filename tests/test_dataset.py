@@ -238,10 +238,12 @@ def test_overlay_example_draws_the_labels(labelled, tmp_path):
 
 def test_dataset_pixels_equal_a_fresh_render(tmp_path):
     """The persistent framebuffer, the label pass between images and the writer thread change no pixel: each
-    image equals a fresh renderer's picture of the same sample, rendered in another order."""
+    image equals a fresh renderer's picture of the same sample, rendered in another order, through the same
+    gains (multisampled, so the head's edges blend with the exposed backdrop)."""
+    from engine.gl.lights import DEFAULT_LIGHTS
     from engine.scene.build import load_scene
     from game.dataset import backdrop
-    from game.dataset.worker import DatasetWorker, Job, shade
+    from game.dataset.worker import DatasetWorker, Job, composite, exposed, gains
     from game.headless import HeadlessRenderer
 
     job = Job(scenes=(str(DEFAULT_SCENE),), identities=("{}",), config=None, seed=2, width=96, height=96,
@@ -252,16 +254,55 @@ def test_dataset_pixels_equal_a_fresh_render(tmp_path):
     scene = load_scene(DEFAULT_SCENE)
     scene.spec.wrinkles = replace(scene.spec.wrinkles, enabled=False)  # as datasets draw by default
     config = load_config(None, scene.spec)
+    kinds = set()
     with HeadlessRenderer(scene, 96, 96, 4, "textured") as fresh:
         fresh.gl.blend_mipmaps = False  # as datasets sample their textures
         for i in (2, 0, 1):
             s = sample(config, scene.spec.facs, 2, i)
+            kinds.add(s.backdrop["kind"])
+            back_gain, head_gain = gains(s)
+            fresh.gl.lights = DEFAULT_LIGHTS.exposed(tuple(head_gain))
             fresh.set_face(s.contractions)
             fresh.set_view(s.view["yaw"], s.view["pitch"], s.view["distance"],
-                           backdrop.clear_colour(s.backdrop, (), (96, 96)), s.view["roll"])
+                           exposed(backdrop.clear_colour(s.backdrop, (), (96, 96)), back_gain), s.view["roll"])
             mask = np.asarray(Image.open(tmp_path / "masks" / f"{i:06d}.png"))
-            expected = shade(fresh.render(), s, mask, backdrop.pixels(s.backdrop, (), (96, 96)))
+            expected = composite(fresh.render(), mask, backdrop.pixels(s.backdrop, (), (96, 96)), back_gain)
             assert np.array_equal(np.asarray(Image.open(tmp_path / "images" / f"{i:06d}.png")), expected), i
+    assert kinds == {"flat", "gradient"}  # both ways a backdrop goes in
+
+
+def test_the_gains_in_the_draw_equal_their_numpy_twin(tmp_path):
+    """Exposure, white balance and the light's colour, applied in the draw (the lights, the clear colour and
+    the occluders scaled), give what the numpy twin gives over a picture drawn without them (worker.shade): the
+    draw rounds to 8 bits once, the twin twice, so they differ by a level at most."""
+    from engine.scene.build import load_scene
+    from game.dataset import backdrop
+    from game.dataset.worker import DatasetWorker, Job, shade
+    from game.headless import HeadlessRenderer
+
+    job = Job(scenes=(str(DEFAULT_SCENE),), identities=("{}",), config=None, seed=5, width=128, height=128,
+              samples=0, mode="textured", out=str(tmp_path), suffix=".png")
+    worker = DatasetWorker(job)
+    worker.render(list(range(6)))
+    worker.close()
+    scene = load_scene(DEFAULT_SCENE)
+    scene.spec.wrinkles = replace(scene.spec.wrinkles, enabled=False)
+    config = load_config(None, scene.spec)
+    changed = 0
+    with HeadlessRenderer(scene, 128, 128, 0, "textured") as plain:
+        plain.gl.blend_mipmaps = False
+        for i in range(6):
+            s = sample(config, scene.spec.facs, 5, i)
+            plain.set_face(s.contractions)
+            plain.set_view(s.view["yaw"], s.view["pitch"], s.view["distance"],
+                           backdrop.clear_colour(s.backdrop, (), (128, 128)), s.view["roll"])
+            drawn = plain.render()
+            mask = np.asarray(Image.open(tmp_path / "masks" / f"{i:06d}.png"))
+            twin = shade(drawn, s, mask, backdrop.pixels(s.backdrop, (), (128, 128))).astype(int)
+            image = np.asarray(Image.open(tmp_path / "images" / f"{i:06d}.png")).astype(int)
+            assert np.abs(image - twin).max() <= 1, i
+            changed += int(np.abs(image - drawn[..., :3]).max() > 2)  # the gains did something
+    assert changed >= 5
 
 
 def test_sampling_within_one_mipmap_level_changes_the_face_only_a_little():

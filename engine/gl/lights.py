@@ -3,13 +3,14 @@ code that only describes lights need not load it)."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 Vec3 = tuple[float, float, float]
 
 KEY_INTENSITY = 0.62  # the editor's key: its highlight's strength, 0.8, is scaled by intensity / this
+GAMMA = 1.1  # face.frag writes pow(colour, 1 / GAMMA): a gain g on what it writes is g ** GAMMA on every light
 
 
 def unit(v: Vec3) -> Vec3:
@@ -51,6 +52,19 @@ class LightRig:
                 "u_rim_dir": unit(r.direction),
                 "u_rim_colour": (r.colour[0] * r.intensity, r.colour[1] * r.intensity, r.colour[2] * r.intensity),
                 "u_ambient": self.ambient}
+
+    def exposed(self, gain: Vec3) -> LightRig:
+        """This rig with every colour scaled so the shader's output is ``gain`` (per channel) times this rig's:
+        a camera's exposure and white balance applied in the draw itself, at no cost per pixel (the lit colour is
+        linear in the lights' colours and the ambient, and the gamma is a power)."""
+        g = tuple(float(x) ** GAMMA for x in gain)
+
+        def scaled(c: Vec3) -> Vec3:
+            return (c[0] * g[0], c[1] * g[1], c[2] * g[2])
+
+        return LightRig(key=replace(self.key, colour=scaled(self.key.colour)),
+                        fill=replace(self.fill, colour=scaled(self.fill.colour)),
+                        rim=replace(self.rim, colour=scaled(self.rim.colour)), ambient=scaled(self.ambient))
 
 
 # The editor's and `mimika render`'s rig (face.frag's constants before the lights became uniforms): a key

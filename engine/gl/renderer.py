@@ -19,6 +19,7 @@ from engine.gl.meshgpu import GpuMesh, _buffer, _gen, upload
 from engine.gl.program import Program, ProgramCache, Uniforms
 
 INFLUENCE_UNIT, DIFFUSE_UNIT, NORMAL_UNIT = 0, 1, 2
+WIRE_COLOUR = (0.1, 0.12, 0.14, 1.0)
 MATERIALS_BINDING = 3  # uniform buffer binding point of the material table (0 is pyglet's WindowBlock: the 2D HUD)
 ZONE_COLOURS = [(0.95, 0.35, 0.25), (0.25, 0.75, 0.95), (0.35, 0.9, 0.35), (0.95, 0.8, 0.2), (0.8, 0.4, 0.95),
                 (0.95, 0.55, 0.75), (0.5, 0.95, 0.85), (0.9, 0.9, 0.9)]
@@ -131,6 +132,7 @@ class Renderer:
         self._last_view: tuple[np.ndarray, np.ndarray, bool] | None = None  # view, projection, zones shown
         self._class_buffer = 0  # with write_classes: the per-vertex class ids of the CLASS_IDS build
         self.lights: LightRig = DEFAULT_LIGHTS  # set before a draw to light it otherwise (datasets do)
+        self.wire_colour = WIRE_COLOUR  # the wireframe's lines (datasets scale it with their exposure)
         # False: textures are sampled bilinearly within the nearest mipmap level instead of blending two levels
         # (trilinear): ≈ 11 % of a 512² frame on llvmpipe, pixels within a few levels (datasets use it)
         self.blend_mipmaps = True
@@ -342,7 +344,7 @@ class Renderer:
             gl.glEnable(gl.GL_POLYGON_OFFSET_LINE)
             gl.glPolygonOffset(-1.0, -1.0)
             self._u.int("u_mode", 1)
-            self._u.vec("u_wire_colour", (0.1, 0.12, 0.14, 1.0))
+            self._u.vec("u_wire_colour", self.wire_colour)
             self._draw_batches(opaque)
             gl.glDisable(gl.GL_POLYGON_OFFSET_LINE)
             gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_FILL)

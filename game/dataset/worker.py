@@ -27,6 +27,7 @@ from engine.core.cache import cache_beside, cached, key_of, source_digest
 from engine.core.yamlio import atomic_write_bytes
 from engine.geometry import mesh as mesh_module
 from engine.geometry.shapes import Shape
+from engine.gl.lights import DEFAULT_LIGHTS
 from game.dataset import backdrop, headpoints, landmarks68, lights
 from game.dataset import classes as classes_module
 from game.dataset.classes import vertex_classes
@@ -74,37 +75,57 @@ def image_name(index: int, suffix: str) -> str:
     return f"{index:06d}{suffix}"
 
 
-def shade(pixels: np.ndarray, s: Sample, mask: np.ndarray | None = None,
-          behind: np.ndarray | None = None) -> np.ndarray:
-    """The backdrop behind the head, the light's colour on it, then exposure and white balance, as a camera
-    applies them: per-channel gains on the whole frame (as 256-entry tables: the same float32 arithmetic per
-    value as multiplying the frame, at a fraction of the cost). Returns (H, W, 3) uint8, read-only (Pillow's)."""
+def gains(s: Sample) -> tuple[np.ndarray, np.ndarray]:
+    """The sample's per-channel gains as a camera applies them, (backdrop, head): exposure and white balance on
+    the whole frame, and on the head the colour of the light too."""
     gain = s.light["exposure"] * np.asarray(s.light["white_balance"], dtype=np.float32)
     kelvin = s.light.get("colour_temperature", 6500.0)
-    levels = np.arange(256, dtype=np.float32)[:, None]
     lit = gain * backdrop.kelvin_gain(kelvin).astype(np.float32) if kelvin != 6500.0 else gain
-    # rows 0-255: the backdrop's gains, rows 256-511: the head's (with the light's colour)
-    table = np.clip(np.vstack([levels * gain, levels * lit]) + 0.5, 0, 255).astype(np.uint8)
-    # Pillow's point (a per-channel table) and masked paste run in C over whole rows: ~1.5 ms less per 512²
-    # image than numpy's three strided takes and a masked copyto, which step through 3-byte pixels; the same
-    # bytes (tests/test_dataset_png.py)
+    return gain, lit
+
+
+def _tables(gain: np.ndarray) -> bytes:
+    """Pillow's per-channel table (768 bytes) of the 8-bit levels times ``gain``, rounded and clipped."""
+    levels = np.arange(256, dtype=np.float32)[:, None]
+    return np.clip(levels * gain + 0.5, 0, 255).astype(np.uint8).T.tobytes()
+
+
+def composite(colour: np.ndarray, classes: np.ndarray, behind: np.ndarray | None, gain: np.ndarray) -> np.ndarray:
+    """The finished image, (H, W, 3) uint8: the draw (already through the gains: the worker scales the lights,
+    the clear colour and the occluders) with, where nothing was drawn (class 0), the 8-bit backdrop — a photo
+    (H, W, 3) or a gradient column (H, 1, 3) — through the backdrop's gains. ``behind`` None: a flat backdrop,
+    which the clear colour already is."""
+    # Pillow, in C over whole rows: dropping alpha 0.5 ms a 512² frame (numpy's strided copy: 2.9), the table
+    # and the masked paste faster than numpy's takes and masked copy over 3-byte pixels
+    out = Image.fromarray(colour)
+    out = out.convert("RGB") if out.mode != "RGB" else out
+    if behind is None:
+        return np.asarray(out)
+    back = Image.fromarray(np.ascontiguousarray(behind)).point(_tables(gain))
+    if back.size != out.size:  # the column, repeated across (nearest: each pixel a copy)
+        back = back.resize(out.size, Image.Resampling.NEAREST)
+    # a 0/255 mask: Pillow's blend is exact at both ends, so each pixel is one or the other
+    out.paste(back, (0, 0), Image.fromarray(np.multiply(classes == 0, 255, dtype=np.uint8)))
+    return np.asarray(out)
+
+
+def shade(pixels: np.ndarray, s: Sample, mask: np.ndarray | None = None,
+          behind: np.ndarray | None = None) -> np.ndarray:
+    """The numpy twin of the gains the dataset's draw applies (tests compare the two): a picture drawn without
+    them (``pixels``, RGB or RGBA) with the backdrop behind the head, the light's colour on the head, then
+    exposure and white balance over the whole frame, each as 256-entry tables (the same float32 arithmetic per
+    value as multiplying the frame). The draw applies them before its colours are rounded to 8 bits, so the two
+    differ by at most a level. Returns (H, W, 3) uint8."""
+    gain, lit = gains(s)
     frame = Image.fromarray(np.ascontiguousarray(pixels))
     frame = frame.convert("RGB") if frame.mode != "RGB" else frame
     if mask is None:
-        return np.asarray(frame.point(table[:256].T.tobytes()))
-    out = frame.point(table[256:].T.tobytes())
-    if behind is None:  # a flat backdrop: the clear colour is already right, only its gains differ
-        back = frame.point(table[:256].T.tobytes())
-    else:  # 8-bit backdrop, (H, W, 3) or a (H, 1, 3) gradient column, through the backdrop's tables
-        lit_behind = np.empty(behind.shape, dtype=np.uint8)
-        for c in range(3):
-            np.take(table[:256, c], behind[..., c], out=lit_behind[..., c])
-        back = Image.fromarray(lit_behind)
-        if back.size != out.size:  # the column, repeated across (nearest: each pixel a copy)
-            back = back.resize(out.size, Image.Resampling.NEAREST)
-    # a 0/255 mask: Pillow's blend is exact at both ends, so each pixel is one or the other
-    out.paste(back, (0, 0), Image.fromarray(np.multiply(mask == 0, 255, dtype=np.uint8)))
-    return np.asarray(out)
+        return np.asarray(frame.point(_tables(gain)))
+    out = np.array(frame.point(_tables(lit)))
+    back = frame.point(_tables(gain)) if behind is None else Image.fromarray(np.ascontiguousarray(behind)).point(
+        _tables(gain))
+    back_pixels = np.broadcast_to(np.asarray(back), out.shape)
+    return np.where((mask == 0)[..., None], back_pixels, out)
 
 
 def encode(pixels: np.ndarray, suffix: str) -> bytes:
@@ -248,17 +269,24 @@ class DatasetWorker:
 
         job = self.job
         head = self._head(job.identity_of(index))
+        from engine.gl.renderer import WIRE_COLOUR  # after the head's renderer chose headless GL
+
         r = head.renderer
         s = sample(head.config, head.scene.spec.facs, job.seed, index, len(job.photos))
         size = (job.width, job.height)
         r.set_face(s.contractions)
+        back_gain, head_gain = gains(s)
         r.set_view(s.view["yaw"], s.view["pitch"], s.view["distance"],
-                   backdrop.clear_colour(s.backdrop, job.photos, size), s.view["roll"])
+                   exposed(backdrop.clear_colour(s.backdrop, job.photos, size), back_gain), s.view["roll"])
         cam = r.camera
         light_dirs = None
+        rig = DEFAULT_LIGHTS
         if s.lights is not None:  # drawn about the face: into view space for the shader, camera space for the label
             light_dirs = lights.view_directions(s.lights, cam.view(), head.scene.mesh.frame)
-            r.gl.lights = lights.rig(s.lights, light_dirs)
+            rig = lights.rig(s.lights, light_dirs)
+        # exposure and white balance in the draw itself, not over the read-back frame (2-4 ms a 512² image less)
+        r.gl.lights = rig.exposed(tuple(head_gain))
+        r.gl.wire_colour = (*exposed(WIRE_COLOUR[:3], head_gain), 1.0)
         render_into(r.app, head.target)  # the head: colour, class ids and depth
         view, projection = cam.view(), cam.projection(job.width / job.height)
         k = intrinsics(cam.fov, job.width, job.height)
@@ -274,7 +302,8 @@ class DatasetWorker:
                       evaluate_positions_at(rest, state.influence, state.contractions, head.landmarks))
         if s.occluders and head.shapes is not None:  # drawn before the read: they hide what is behind them
             head.target.bind()
-            head.shapes.draw(projection, occluder_shapes(s.occluders, view, points, head, head.occluder_class))
+            head.shapes.draw(projection, occluder_shapes(s.occluders, view, points, head, head.occluder_class,
+                                                         head_gain))
         colour = head.target.read()
         classes = head.target.read_classes()
         window_depth = head.target.read_depth()
@@ -315,8 +344,8 @@ class DatasetWorker:
             files.append((out / NORMALS / f"{stem}.png", head.normals.read_normals(), "RGB"))
             label["normals"] = f"{NORMALS}/{stem}.png"
         files.append((out / LABEL_FILES / f"{stem}.json", json.dumps(label, sort_keys=True), "json"))
-        # shading, like encoding, runs on the writer thread while the next image renders
-        files.append((out / IMAGES / name, lambda: shade(colour, s, classes, behind), job.suffix))
+        # the backdrop, like encoding, goes in on the writer thread while the next image renders
+        files.append((out / IMAGES / name, lambda: composite(colour, classes, behind, back_gain), job.suffix))
         return files
 
     def close(self) -> None:
@@ -326,10 +355,11 @@ class DatasetWorker:
 
 
 def occluder_shapes(occluders: list[dict[str, Any]], view: np.ndarray, points: np.ndarray | None, head: Head,
-                    class_id: int) -> list[Shape]:
+                    class_id: int, gain: np.ndarray) -> list[Shape]:
     """The sampled occluders (game.dataset.sampling) as view-space shapes: each over its one of the 68 points
     (deformed, ``points``; a scene without them: over the middle of the mesh, in front of it), moved toward the
-    camera along the ray through that point, so it covers the point's pixel."""
+    camera along the ray through that point, so it covers the point's pixel; their colours through the head's
+    ``gain`` (they are in the light, in front of it)."""
     cm = head.frame.cm
     rest = head.scene.mesh.rest
     middle = 0.5 * (rest.min(axis=0) + rest.max(axis=0))
@@ -344,11 +374,16 @@ def occluder_shapes(occluders: list[dict[str, Any]], view: np.ndarray, points: n
         at = at * (1.0 - cm(o["gap"]) / max(float(np.linalg.norm(at)), 1e-9))
         stripes = o["stripes"]
         shapes.append(Shape(o["shape"], (float(at[0]), float(at[1]), float(at[2])), math.radians(o["angle"]),
-                            (half, half * o["aspect"]), tuple(o["colour"]),
-                            tuple(stripes["colour"]) if stripes else None,
+                            (half, half * o["aspect"]), exposed(o["colour"], gain),
+                            exposed(stripes["colour"], gain) if stripes else None,
                             cm(stripes["period"]) if stripes else 1.0,
                             math.radians(stripes["angle"]) if stripes else 0.0, class_id))
     return shapes
+
+
+def exposed(colour: Any, gain: np.ndarray) -> tuple[float, float, float]:
+    """An RGB colour in 0..1 through per-channel gains, clipped as the framebuffer clips it."""
+    return tuple(min(float(c) * float(g), 1.0) for c, g in zip(colour, gain, strict=True))  # type: ignore[return-value]
 
 
 def _on_class(uv: np.ndarray, classes: np.ndarray, class_id: int) -> np.ndarray:
