@@ -67,6 +67,8 @@ identities:
   texture_size: 512   # skin texture side in texels (the bundled head's is 1024; this one halves generation)
   mesh_detail: 0.5    # mesh density (the bundled head's is 1): at 512² half the triangles look the same and
                       # draw in two thirds of the time (docs/benchmarks.md, Datasets); 1 for large close-ups
+  surface_detail: 0.5 # the skin between the lips', eyes' and neck's rings at half that again: ≈ 4 ms less an
+                      # image at 512², the outlines and the nose's and mouth's dense patches as they are
   skin_tones:         # base skin RGB, light to dark; an identity mixes two neighbours
     - [0.94, 0.78, 0.69]
     - [0.86, 0.66, 0.55]

@@ -361,9 +361,10 @@ def test_identities_are_drawn_cached_and_labelled(tmp_path):
     def faces(obj: Path) -> int:
         return sum(line.startswith("f ") for line in obj.read_text().splitlines())
 
-    # mesh_detail 0.5 (the default): skin and ears at about half the bundled head's triangles
-    assert a["mesh_detail"] == 0.5
-    assert faces(heads[0] / "head" / "head.obj") < 0.6 * faces(ROOT / "data" / "head" / "head.obj")
+    # mesh_detail 0.5 and surface_detail 0.5 (the defaults): skin and ears at about half the bundled head's
+    # triangles, and the skin between the rings at half that again
+    assert a["mesh_detail"] == 0.5 and a["surface_detail"] == 0.5
+    assert faces(heads[0] / "head" / "head.obj") < 0.45 * faces(ROOT / "data" / "head" / "head.obj")
     from game.dataset.run import generate_heads
 
     scenes, generated = generate_heads([a, b], tmp_path / "cache", 1, progress=False)  # cached: none made again

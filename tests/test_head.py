@@ -350,3 +350,16 @@ def test_load_params_errors(tmp_path: Path) -> None:
     f.write_text("- 1\n- 2\n")
     with pytest.raises(ValueError):
         load_params(f)
+
+
+def test_a_coarser_surface_keeps_the_rings_and_a_valid_skin() -> None:
+    """Detail.surface thins only the skin's spread between the rings (datasets' identities): the skin stays
+    closed, consistently wound and in its openings, with the eyes', mouth's and neck's rings as they were."""
+    _, fld, full = head.generate_geometry(HeadParams(), Detail(0.5))
+    _, _, coarse = head.generate_geometry(HeadParams(), Detail(0.5, 0.25))
+    check_skin(coarse[0], eye_centres(fld), fld.a.eye_radius)
+    assert len(coarse[0].faces) < 0.85 * len(full[0].faces)
+    rings = {len(loop) for loop in boundary_loops(full[0].faces)}
+    assert {len(loop) for loop in boundary_loops(coarse[0].faces)} == rings  # the openings' outlines
+    for a, b in zip(full[1:], coarse[1:], strict=True):  # eyes, mouth, ears: untouched
+        assert np.array_equal(a.positions, b.positions)

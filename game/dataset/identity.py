@@ -37,6 +37,7 @@ class IdentityConfig:
     eye_colours: tuple[tuple[float, float, float], ...]
     mottling: tuple[float, float]
     mesh_detail: float  # game.head.Detail's scale
+    surface_detail: float  # game.head.Detail's surface, as a share of mesh_detail
 
 
 def default_cache() -> Path:
@@ -66,7 +67,8 @@ def draw(config: IdentityConfig, seed: int, k: int) -> dict[str, Any]:
     return {"id": k, "params": params, "skin_tone": [round(float(x), 4) for x in tone],
             "eye_colour": [round(float(x), 4) for x in np.clip(eye, 0, 1)],
             "mottling": round(float(rng.uniform(*config.mottling)), 4), "texture_seed": int(rng.integers(2**31)),
-            "texture_size": config.texture_size, "mesh_detail": config.mesh_detail}
+            "texture_size": config.texture_size, "mesh_detail": config.mesh_detail,
+            "surface_detail": config.surface_detail}
 
 
 def generator_digest() -> str:
@@ -111,7 +113,8 @@ def build(identity: dict[str, Any]):
     from game.head.params import HeadParams
 
     asset = head.generate(HeadParams(**identity["params"]), skin_size=identity["texture_size"],
-                          detail=head.Detail(identity["mesh_detail"]))
+                          detail=head.Detail(identity["mesh_detail"],
+                                             identity["mesh_detail"] * identity["surface_detail"]))
     gain = np.asarray(identity["skin_tone"]) / np.asarray(BASE_SKIN_TONE)
     size = identity["texture_size"]
     mottle = 1.0 + identity["mottling"] * fractal((size, size), 5, 3, identity["texture_seed"])

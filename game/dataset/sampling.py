@@ -76,6 +76,8 @@ IDENTITIES = {
     "texture_size": Field("int", "skin texture side in texels", default=512, extra={"min": 64, "max": 4096}),
     "mesh_detail": Field("float", "mesh density of the generated heads (1: the bundled head's)", default=0.5,
                          extra={"min": 0.25, "max": 1.0}),
+    "surface_detail": Field("float", "density of their skin between the lips', eyes' and neck's rings, as a "
+                            "share of mesh_detail", default=0.5, extra={"min": 0.25, "max": 1.0}),
     "skin_tones": Field("list", "RGB base skin tones in order; an identity mixes two neighbours", required=True),
     "eye_colours": Field("list", "RGB iris colours; an identity picks one", required=True),
     "mottling": Field("range", "strength of the identity's blotchy skin-tone variation", default=(0.0, 0.0)),
@@ -209,7 +211,8 @@ def load_config(path: Path | None, spec: SceneSpec) -> DatasetConfig:
         expression_intensity=ex["intensity"], view={k: view[k] for k in VIEW},
         lighting={k: light[k] for k in LIGHTING}, backdrop={k: backdrop[k] for k in BACKDROP},
         identities=IdentityConfig(float(ident["spread"]), int(ident["texture_size"]), colours["skin_tones"],
-                                  colours["eye_colours"], ident["mottling"], float(ident["mesh_detail"])),
+                                  colours["eye_colours"], ident["mottling"], float(ident["mesh_detail"]),
+                                  float(ident["surface_detail"])),
         classes=classes, source=source, text=text, occluders=occluders, lights=lights,
     )
 

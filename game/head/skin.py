@@ -18,7 +18,6 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.spatial import ConvexHull
 
 from game.head.params import HeadParams
 from game.head.raycast import bisect_outward, trace_inward
@@ -60,12 +59,19 @@ class Skin:
 
 @dataclass(frozen=True)
 class Detail:
-    """Mesh density: 1.0 is the shipped head; tests sweep parameters at a lower density."""
+    """Mesh density: 1.0 is the shipped head; tests sweep parameters at a lower density. ``surface``: the
+    density of the skin's even spread between the eyes', mouth's and neck's rings (None: ``scale``), where a
+    small image needs fewer triangles than the outlines of lips and lids do; the nose's and mouth's dense patches
+    keep ``scale``'s density."""
 
     scale: float = 1.0
+    surface: float | None = None
 
     def count(self, n: int, minimum: int = 8) -> int:
         return max(minimum, int(round(n * self.scale)))
+
+    def count_surface(self, n: int, minimum: int = 8) -> int:
+        return max(minimum, int(round(n * (self.scale if self.surface is None else self.surface))))
 
 
 def _plane_dir(q: Array, z_plane: float) -> Array:
@@ -305,7 +311,8 @@ def build_skin(params: HeadParams, detail: Detail | None = None) -> tuple[Skin, 
 
     # --- background directions
     face_dir = np.array([0.0, -2.0, 9.0]) - RAY_CENTRE
-    n_bg = detail.count(11000, 800)
+    n_bg = detail.count_surface(11000, 800)
+    n_patch = detail.count(11000, 800)  # the patches' lattices: as dense as without a coarser surface
     bg = _fibonacci_dirs(n_bg, face_dir, 0.5)
     # The nose's sides stand almost parallel to the rays, so an even spread of directions samples them with
     # long slivers (stair-stepped shading); around the mouth's O-grid the spread is too sparse for its outer
@@ -313,7 +320,7 @@ def build_skin(params: HeadParams, detail: Detail | None = None) -> tuple[Skin, 
     patches = _dense_patches(an)
     dense = [bg[~np.any([inside(bg) for inside, _ in patches], axis=0)]]
     for k, (inside, factor) in enumerate(patches):
-        fine = _fibonacci_dirs(int(n_bg * factor), face_dir, 0.5)
+        fine = _fibonacci_dirs(int(n_patch * factor), face_dir, 0.5)
         # where patches overlap, the first one's lattice is kept
         taken = np.any([earlier(fine) for earlier, _ in patches[:k]], axis=0) if k else np.zeros(len(fine), bool)
         dense.append(fine[inside(fine) & ~taken])
@@ -383,6 +390,8 @@ def build_skin(params: HeadParams, detail: Detail | None = None) -> tuple[Skin, 
     n_hull = len(bg)
     hull_members = [np.arange(n_hull)] + [ring_idx[sp.name][-1] for sp in specs] + [neck_ring]
     hull_ids = np.concatenate(hull_members)
+    from scipy.spatial import ConvexHull  # here: importing scipy.spatial costs ≈ 0.35 s, and only generating needs it
+
     hull = ConvexHull(dirs[hull_ids])
     tri = hull_ids[hull.simplices]
     group = np.full(len(dirs), -1)
