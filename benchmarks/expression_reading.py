@@ -152,6 +152,10 @@ def main(argv: list[str] | None = None) -> int:
                              "clay"),
             "default head": (lambda: same(ROOT / "data" / "default.yaml"), "textured"),
             "MakeHuman": (lambda: same(ROOT / "tests" / "scenes" / "makehuman.yaml"), "textured"),
+            # the hand scene is tuned by eye and meets fewer landmark goals (benchmarks/landmark_motion.py: 11 of
+            # 32, the auto rig 24): both are read
+            "MakeHuman auto rig": (lambda: same(rig_head(SHARED / "makehuman_head" / "makehuman_head.obj",
+                                                    folder / "makehuman_auto.yaml")), "textured"),
             "Lee Perry-Smith auto rig": (lambda: same(rig_head(SHARED / "lee_perry_smith" / "LeePerrySmith.obj",
                                                           folder / "lps_auto.yaml")), "textured"),
         }

@@ -314,9 +314,9 @@ muscles:
     attachment: {at: zygomatic_origin_R, offset: [-1.86, 2.19, -3.25]}
     insertion: {at: lip_corner_R, offset: [-0.71, 0.49, -1.39]}
     angle: 23.44
-    falloff_start: 8.4177
-    falloff_end: 10.9315
-    strength: 0.1885
+    falloff_start: 8.4384
+    falloff_end: 11.4957
+    strength: 0.1945
     edge: smooth
   - name: zygomatic_major_L
     type: linear
@@ -325,9 +325,9 @@ muscles:
     attachment: {at: zygomatic_origin_L, offset: [1.86, 2.19, -3.25]}
     insertion: {at: lip_corner_L, offset: [0.71, 0.49, -1.39]}
     angle: 23.44
-    falloff_start: 8.4177
-    falloff_end: 10.9315
-    strength: 0.189
+    falloff_start: 8.4384
+    falloff_end: 11.4957
+    strength: 0.1969
     edge: smooth
   - name: lip_lift_R
     type: pads
@@ -409,7 +409,7 @@ muscles:
     attachment: {at: chin, offset: [-5.14, -2.7, -3.23]}
     insertion: {at: lip_corner_R, offset: [-0.6, -0.38, -0.61]}
     angle: 16.45
-    strength: 0.1016
+    strength: 0.0982
     slide: true
   - name: depressor_anguli_L
     type: linear
@@ -417,7 +417,7 @@ muscles:
     attachment: {at: chin, offset: [5.14, -2.7, -3.23]}
     insertion: {at: lip_corner_L, offset: [0.6, -0.38, -0.61]}
     angle: 16.45
-    strength: 0.1015
+    strength: 0.0967
     slide: true
   - name: depressor_labii_R
     type: linear

@@ -116,15 +116,20 @@ def test_every_rigged_muscle_reaches_as_far_as_on_the_reference_rig(rigged, name
     proportion, as it does on ICT where the tables are tuned (or is left alone where landmarks are far off)."""
     from engine.scene.build import load_scene
     from game.rig import standard
-    from game.rig.calibrate import GAIN_LIMITS, reaches
+    from game.rig.calibrate import CORNER_RISE, GAIN_LIMITS, corner_rises, reaches
 
     marks = yaml.safe_load(rigged[name].with_name(f"{name}_landmarks.yaml").read_text())
     ict = yaml.safe_load(HEADS["ict"][1].read_text())
     scale = (np.linalg.norm(np.subtract(marks["eye_R_outer"], marks["eye_L_outer"]))
              / np.linalg.norm(np.subtract(ict["eye_R_outer"], ict["eye_L_outer"])))
-    found = reaches(load_scene(rigged[name]))
+    scene = load_scene(rigged[name])
+    found = reaches(scene)
     ratios = {m: found[m] / (standard.REACH_CM[standard.right_name(m)] * scale) for m in found
-              if standard.right_name(m) in standard.REACH_CM}
+              if standard.right_name(m) in standard.REACH_CM and standard.right_name(m) not in CORNER_RISE}
+    # the lip corner's pullers are calibrated where the smile and the frown are read: the corner's rise
+    rises = corner_rises(scene)
+    assert len(rises) == 2 * len(CORNER_RISE)
+    assert all(rise == pytest.approx(CORNER_RISE[standard.right_name(m)][1], rel=0.01) for m, rise in rises.items())
     assert len(ratios) >= 20
     calibrated = [r for r in ratios.values() if 1 / GAIN_LIMITS[1] < r < 1 / GAIN_LIMITS[0]]
     assert len(calibrated) >= 0.9 * len(ratios), ratios

@@ -59,8 +59,41 @@ def fit_falloffs(muscles: list[dict[str, Any]], landmarks: dict[str, Any], scale
         factor = here / (at_ref * scale)
         if not GAIN_LIMITS[0] <= factor <= GAIN_LIMITS[1]:
             continue
+        band = _lip_band(spec, ref, landmarks, scale) if ref["insertion"]["at"] == "lip_corner_R" else None
         for key in ("falloff_start", "falloff_end"):
             if spec.get(key) is not None:
-                spec[key] = spec[key] * factor
+                spec[key] = spec[key] * factor if band is None else band[0] + band[1] * ref[key] * scale
         out[spec["name"]] = factor
     return out
+
+
+def _lip_band(spec: dict[str, Any], ref: dict[str, Any], landmarks: dict[str, Any],
+              scale: float) -> tuple[float, float] | None:
+    """For a muscle inserting at a lip corner: the map r -> a + b·r of distances from its attachment (reference
+    head, OBJ units, to this head) that sends the corner and the lips' midpoint (between the lip centres) where
+    they lie on ICT-FaceKit; None where it would not keep the band's order.
+
+    The zygomatic's falloff band runs from the corner (full effect) to about the midline, and |AI| alone does not
+    place it: on Lee Perry-Smith, whose mouth is narrower for the muscle's length than ICT's (0.45 of the eye
+    distance, ICT 0.57), the mouth's centre lay 0.60 of the way through the band (ICT 0.79) and the zygomatic
+    dragged the upper lip's centre about 6x as far up, sideways and back (per eye distance) as on ICT, lifting
+    the whole mouth where the smile curves it; with this map 2.4x (its lip_lift holds the rest: AU12R moves that
+    centre 1.3x the artist's, was 2.2x)."""
+    def dists(point: Callable[[str], np.ndarray], origin: np.ndarray, side: str) -> tuple[float, float]:
+        mid = (point("upper_lip_center") + point("lower_lip_center")) / 2.0
+        return (float(np.linalg.norm(point(f"lip_corner_{side}") - origin)), float(np.linalg.norm(mid - origin)))
+
+    names = ("upper_lip_center", "lower_lip_center", spec["insertion"]["at"])
+    if not all(n in landmarks for n in names):
+        return None
+    ref_point = lambda n: np.asarray(REFERENCE_CM[n], dtype=np.float64) * scale  # noqa: E731
+    here_point = lambda n: np.asarray(landmarks[n], dtype=np.float64)  # noqa: E731
+    corner_ref, mid_ref = dists(ref_point, ref_point(ref["attachment"]["at"])
+                                + np.asarray(ref["attachment"]["offset"]) * scale, "R")
+    side = spec["insertion"]["at"][-1]
+    corner, mid = dists(here_point, here_point(spec["attachment"]["at"])
+                        + np.asarray(spec["attachment"]["offset"], dtype=np.float64), side)
+    if mid - corner <= 0.0 or mid_ref - corner_ref <= 0.0:
+        return None
+    b = (mid - corner) / (mid_ref - corner_ref)
+    return corner - b * corner_ref, b
