@@ -45,11 +45,12 @@ def stages(size: tuple[int, int], images: int = 30) -> dict[str, float]:
     from PIL import Image
 
     from engine.deform.evaluate import evaluate_positions_at
+    from engine.gl.lights import DEFAULT_LIGHTS
     from game import DEFAULT_SCENE
     from game.dataset import backdrop
     from game.dataset.projection import intrinsics, linear_depth_near, project, to_camera, visible
     from game.dataset.sampling import sample
-    from game.dataset.worker import DatasetWorker, Job, _write_all, shade
+    from game.dataset.worker import DatasetWorker, Job, _write_all, composite, expose, exposed, gains
 
     with tempfile.TemporaryDirectory() as tmp:
         job = Job(scenes=(str(DEFAULT_SCENE),), identities=("{}",), config=None, seed=0, width=size[0],
@@ -71,9 +72,11 @@ def stages(size: tuple[int, int], images: int = 30) -> dict[str, float]:
             t = clock()
             s = sample(head.config, head.scene.spec.facs, 0, i)
             r.set_face(s.contractions)
+            back_gain, head_gain = gains(s)
             r.set_view(s.view["yaw"], s.view["pitch"], s.view["distance"],
-                       backdrop.clear_colour(s.backdrop, (), size), s.view["roll"])
-            t = tick("sample + set face and view", t)
+                       exposed(backdrop.clear_colour(s.backdrop, (), size), back_gain), s.view["roll"])
+            expose(r.gl, DEFAULT_LIGHTS, head_gain)
+            t = tick("sample + set face, view and gains", t)
             colour = r.render()
             t = tick("colour + mask draw, colour read", t)
             classes = head.target.read_classes()
@@ -87,8 +90,8 @@ def stages(size: tuple[int, int], images: int = 30) -> dict[str, float]:
             uv = project(cam_points, intrinsics(r.camera.fov, *size))
             visible(uv, cam_points, linear_depth_near(depth, projection, uv), 0.3)
             t = tick("68 points: deformed (their rows), depth-tested", t)
-            pixels = shade(colour, s, classes, backdrop.pixels(s.backdrop, (), size))
-            t = tick("shading tables + backdrop", t)
+            pixels = composite(colour, classes, backdrop.pixels(s.backdrop, (), size), back_gain)
+            t = tick("backdrop (gradients: through their gains)", t)
             _write_all([(Path(tmp) / "x.png", pixels, ".png")])
             t = tick("PNG encode + atomic write", t)
             Image.fromarray(pixels).save(Path(tmp) / "p.png", format="PNG", compress_level=1)

@@ -243,7 +243,7 @@ def test_dataset_pixels_equal_a_fresh_render(tmp_path):
     from engine.gl.lights import DEFAULT_LIGHTS
     from engine.scene.build import load_scene
     from game.dataset import backdrop
-    from game.dataset.worker import DatasetWorker, Job, composite, exposed, gains
+    from game.dataset.worker import DatasetWorker, Job, composite, expose, exposed, gains
     from game.headless import HeadlessRenderer
 
     job = Job(scenes=(str(DEFAULT_SCENE),), identities=("{}",), config=None, seed=2, width=96, height=96,
@@ -261,7 +261,7 @@ def test_dataset_pixels_equal_a_fresh_render(tmp_path):
             s = sample(config, scene.spec.facs, 2, i)
             kinds.add(s.backdrop["kind"])
             back_gain, head_gain = gains(s)
-            fresh.gl.lights = DEFAULT_LIGHTS.exposed(tuple(head_gain))
+            expose(fresh.gl, DEFAULT_LIGHTS, head_gain)
             fresh.set_face(s.contractions)
             fresh.set_view(s.view["yaw"], s.view["pitch"], s.view["distance"],
                            exposed(backdrop.clear_colour(s.backdrop, (), (96, 96)), back_gain), s.view["roll"])

@@ -190,7 +190,7 @@ def test_a_dataset_with_lights_labels_what_it_lit(tmp_path):
     section renders with the editor's rig."""
     from engine.scene.build import load_scene
     from game.dataset import backdrop
-    from game.dataset.worker import composite, exposed, gains
+    from game.dataset.worker import composite, expose, exposed, gains
     from game.headless import HeadlessRenderer
 
     cfg = tmp_path / "cfg.yaml"
@@ -227,7 +227,7 @@ def test_a_dataset_with_lights_labels_what_it_lit(tmp_path):
             # relight a fresh renderer from the label alone: the same picture
             dirs = [GL_TO_CV * np.asarray(src["direction"]) for src in drawn["sources"]]
             back_gain, head_gain = gains(s)
-            fresh.gl.lights = lights.rig(drawn, dirs).exposed(tuple(head_gain))
+            expose(fresh.gl, lights.rig(drawn, dirs), head_gain)
             fresh.set_face(s.contractions)
             fresh.set_view(s.view["yaw"], s.view["pitch"], s.view["distance"],
                            exposed(backdrop.clear_colour(s.backdrop, (), (96, 96)), back_gain), s.view["roll"])

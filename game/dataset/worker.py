@@ -38,7 +38,9 @@ from game.dataset.projection import intrinsics, linear_depth, linear_depth_near,
 from game.dataset.sampling import OCCLUDER_CLASS, DatasetConfig, Sample, load_config, sample
 
 if TYPE_CHECKING:
+    from engine.gl.lights import LightRig
     from engine.gl.passes import ClassTarget
+    from engine.gl.renderer import Renderer
     from engine.scene.build import Scene
     from game.headless import HeadlessRenderer
 
@@ -269,8 +271,6 @@ class DatasetWorker:
 
         job = self.job
         head = self._head(job.identity_of(index))
-        from engine.gl.renderer import WIRE_COLOUR  # after the head's renderer chose headless GL
-
         r = head.renderer
         s = sample(head.config, head.scene.spec.facs, job.seed, index, len(job.photos))
         size = (job.width, job.height)
@@ -284,9 +284,7 @@ class DatasetWorker:
         if s.lights is not None:  # drawn about the face: into view space for the shader, camera space for the label
             light_dirs = lights.view_directions(s.lights, cam.view(), head.scene.mesh.frame)
             rig = lights.rig(s.lights, light_dirs)
-        # exposure and white balance in the draw itself, not over the read-back frame (2-4 ms a 512² image less)
-        r.gl.lights = rig.exposed(tuple(head_gain))
-        r.gl.wire_colour = (*exposed(WIRE_COLOUR[:3], head_gain), 1.0)
+        expose(r.gl, rig, head_gain)
         render_into(r.app, head.target)  # the head: colour, class ids and depth
         view, projection = cam.view(), cam.projection(job.width / job.height)
         k = intrinsics(cam.fov, job.width, job.height)
@@ -379,6 +377,15 @@ def occluder_shapes(occluders: list[dict[str, Any]], view: np.ndarray, points: n
                             cm(stripes["period"]) if stripes else 1.0,
                             math.radians(stripes["angle"]) if stripes else 0.0, class_id))
     return shapes
+
+
+def expose(renderer: Renderer, rig: LightRig, gain: np.ndarray) -> None:
+    """Light the renderer's next draws with ``rig`` through the head's per-channel ``gain``: exposure and white
+    balance in the draw itself, not over the read-back frame (2-4 ms less a 512² image; ``shade`` is the twin)."""
+    from engine.gl.renderer import WIRE_COLOUR  # GL: imported once a context chose headless or windowed
+
+    renderer.lights = rig.exposed(tuple(float(g) for g in gain))  # type: ignore[arg-type]
+    renderer.wire_colour = (*exposed(WIRE_COLOUR[:3], gain), 1.0)
 
 
 def exposed(colour: Any, gain: np.ndarray) -> tuple[float, float, float]:
