@@ -198,6 +198,7 @@ muscles:
     insertions: [{at: brow, offset: [-3, 0, 0]}, {at: brow, offset: [3, 0, 0]}]
     fibres: 3
     strength: 0.2
+    half_space: {point: {at: brow, offset: [1, 0, 0]}, keep: -x, blend: 2}  # so the GPU test covers it
   - {name: oris, type: sphincter, center: mouth, width: 6, height: 3, depth: 3, strength: 0.4, protrude: 0.5}
   - {name: oculi, type: sphincter, center: mouth, width: 6, height: 3, depth: 3, sector: [180, 360]}
   - {name: cheek, type: sphincter, center: mouth, width: 8, height: 6, depth: 3, sector: [180, 360], sideways: 0.1,
@@ -291,6 +292,16 @@ def test_order_independent_and_linear(ball_scene):
     ("  - {name: m, type: gaze, objects: [eye_X]}", "eye_X"),
     ("  - {name: m, type: sphincter, center: mouth, width: 6, height: 3, depth: 3, profile: smoth}", "did you mean"),
     ("  - {name: m, type: linar, attachment: [0, 0, 0], insertion: [0, 0, 9]}", "did you mean 'linear'"),
+    ("  - {name: m, type: linear, attachment: [-6, 2, 6], insertion: [-2.5, -3.5, 9.0], half_space: "
+     "{point: [0, 0, 0], keep: -y, blend: 1}}", "'keep' must be one of +x, -x"),
+    ("  - {name: m, type: sheet, attachments: [[-3, 9, 3], [3, 9, 3]], insertions: [[-3, 5.5, 8.4], [3, 5.5, 8.4]],"
+     " half_space: {point: brow, keep: -x}}", "missing the required key 'blend'"),
+    ("  - {name: m, type: linear, attachment: [-6, 2, 6], insertion: [-2.5, -3.5, 9.0], half_space: "
+     "{point: [0, 0, 0], keep: -x, blend: 0}}", "'blend' must be greater than 0"),
+    ("  - {name: m, type: linear, attachment: [-6, 2, 6], insertion: [-2.5, -3.5, 9.0], half_space: "
+     "{point: [0, 0, 0], keep: -x, blend: 1, side: 2}}", "unknown key 'side'"),
+    ("  - {name: m, type: linear, attachment: [-6, 2, 6], insertion: [-2.5, -3.5, 9.0], half_space: "
+     "{point: [20, 0, 0], keep: +x, blend: 1}}", "'half_space' leaves the deformer no vertex"),
 ])
 def test_errors_have_file_and_line(ball_scene, tmp_path, bad, message):
     path = ball_scene.parent / "bad.yaml"
@@ -299,6 +310,70 @@ def test_errors_have_file_and_line(ball_scene, tmp_path, bad, message):
         load_scene(path)
     assert message in str(err.value)
     assert str(err.value).startswith(f"{path}:4:")
+
+
+# --- half_space: a deformer kept on one side of a plane ------------------------------------------------------
+
+CROSSING = """
+muscles:
+  - {name: sheet, type: sheet, attachments: [[-3, 9, 3], [1, 9, 3]], insertions: [[-3, 5.5, 8.4], [1, 5.5, 8.4]],
+     fibres: 3, strength: 0.2, spread: SPREAD HALF}
+  - {name: lin, type: linear, attachment: [-1, 2, 6], insertion: [0.5, -3.5, 9.0], angle: 35, strength: 0.3,
+     spread: SPREAD HALF}
+"""
+
+
+@pytest.mark.parametrize("spread", [0.0, 1.0])
+def test_half_space_moves_nothing_past_the_plane_and_its_blend(ball_scene, spread):
+    """Sheet and linear muscles that reach across x = 0.5: with the option nothing moves past the plane plus half
+    the blend (even with a spread, which would carry the motion back over), and far on their side nothing
+    changes; in between the displacement is the unclipped one times a smoothstep."""
+    plane, blend = 0.5, 2.0
+    half = f", half_space: {{point: {{at: brow, offset: [{plane}, -5.5, -8.4]}}, keep: -x, blend: {blend}}}"
+    text = "mesh: {obj: ball.obj}\nlandmarks: marks.yaml\n" + CROSSING.replace("SPREAD", str(spread))
+    free, kept = ball_scene.parent / f"free{spread}.yaml", ball_scene.parent / f"kept{spread}.yaml"
+    free.write_text(text.replace(" HALF", ""))
+    kept.write_text(text.replace(" HALF", half))
+    a, b = load_scene(free), load_scene(kept)
+    rest = a.mesh.rest
+    for before, after in zip(a.bases, b.bases, strict=True):
+        x_before = rest[before.index, 0]
+        assert (x_before > plane + 0.5 * blend + 0.5).any(), "the unclipped muscle must reach past the plane"
+        assert rest[after.index, 0].max() < plane + 0.5 * blend  # nothing at or past the blend's far edge
+        full = dict(zip(before.index, before.delta, strict=True))
+        d = np.array([full[i] for i in after.index])
+        x = rest[after.index, 0]
+        t = np.clip((plane - x) / blend + 0.5, 0.0, 1.0)
+        np.testing.assert_allclose(after.delta, d * (t * t * (3 - 2 * t))[:, None], atol=1e-12)
+        far = before.index[x_before < plane - 0.5 * blend]  # far on its own side: exactly as without the option
+        assert len(far) > 0 and set(far) <= set(after.index)
+        by = dict(zip(after.index, after.delta, strict=True))
+        np.testing.assert_array_equal(np.array([by[i] for i in far]), np.array([full[i] for i in far]))
+
+
+def test_half_space_weights_of_a_mirrored_pair_sum_to_one():
+    from engine.deform.muscle import half_space_weight
+
+    x = np.linspace(-3.0, 3.0, 61)
+    right, left = half_space_weight(x, 0.0, "-x", 2.0), half_space_weight(x, 0.0, "+x", 2.0)
+    np.testing.assert_allclose(right + left, 1.0, atol=1e-12)
+    assert right[x <= -1.0].min() == 1.0 and right[x >= 1.0].max() == 0.0 and right[30] == 0.5
+    assert np.all(np.diff(right) <= 0.0)
+
+
+def test_half_space_fades_a_rotation_s_weight(ball_scene):
+    from engine.core.schema import PointRef
+    from engine.deform.basis import Basis
+    from engine.deform.muscle import keep_half_space
+
+    scene = load_scene(ball_scene)
+    index = np.arange(len(scene.mesh.rest))
+    basis = Basis.rotation(index, np.ones(len(index)), np.zeros(3), [1.0, 0.0, 0.0], 0.3)
+    out = keep_half_space(basis, scene.context, {"point": PointRef(xyz=(0.0, 0.0, 0.0)), "keep": "+x",
+                                                 "blend": 1.0, "__line__": 1})
+    x = scene.mesh.rest[out.index, 0]
+    assert out.kind == ROTATE and x.min() > -0.5 and out.angle == basis.angle
+    assert np.all(out.weight[x >= 0.5] == 1.0)
 
 
 # --- GPU == CPU ---------------------------------------------------------------------------------------------

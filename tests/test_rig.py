@@ -309,3 +309,20 @@ def test_a_head_turned_off_its_axes_is_straightened(tmp_path):
     too_far = {k: round(e, 3) for k, e in errors.items() if e > LIMITS["ict"][k]}
     assert too_far == {}, errors
     assert mimika("check", str(tmp_path / "turned.yaml"), cwd=tmp_path).returncode == 0
+
+
+def test_a_half_space_is_mirrored_scaled_and_turned_with_the_muscle():
+    """The left copy keeps the other side (its plane's point mirrored too); the point's offset turns with the
+    OBJ's axes and scales, the blend scales, and 'keep' stays in the scene frame."""
+    from game.rig import standard
+
+    spec = {"name": "m_R", "type": "sheet", "spread": 1.0,
+            "half_space": {"point": standard.at("glabella", 0.5), "keep": "-x", "blend": 3.0}}
+    left = standard.mirror(spec)
+    assert left["name"] == "m_L"
+    assert left["half_space"] == {"point": standard.at("glabella", -0.5), "keep": "+x", "blend": 3.0}
+    frame = np.array([[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [1.0, 0.0, 0.0]])  # rows: right, up, front in OBJ axes
+    out = standard.scaled(left, 0.2, {}, frame)["half_space"]
+    assert out["point"] == {"at": "glabella", "offset": [0.0, -0.1, 0.0]}
+    assert out["keep"] == "+x" and out["blend"] == pytest.approx(0.6)
+    assert standard.fmt(out) == "{point: {at: glabella, offset: [0, -0.1, 0]}, keep: +x, blend: 0.6}"

@@ -229,9 +229,12 @@ def _bool(ctx: Ctx, key: str, value: Any, line: int, extra: dict[str, Any]) -> b
     return value
 
 
-def _mapping(ctx: Ctx, key: str, value: Any, line: int, extra: dict[str, Any]) -> LineDict:
+def _mapping(ctx: Ctx, key: str, value: Any, line: int, extra: dict[str, Any]) -> Any:
+    """A mapping; with ``extra["fields"]`` its keys are checked as well and the checked dict is returned."""
     if not isinstance(value, LineDict):
         raise ctx.fail(f"'{key}' must be a mapping, got {_type_name(value)}", line)
+    if "fields" in extra:
+        return check_mapping(ctx, value, extra["fields"], f"'{key}'")
     return value
 
 

@@ -10,6 +10,7 @@ import numpy as np
 from engine.core.cache import cache_beside
 from engine.core.errors import SceneError, SceneErrors, did_you_mean
 from engine.deform.basis import Basis
+from engine.deform.muscle import keep_half_space
 from engine.deform.registry import ZONES, BuildContext
 from engine.deform.spread import spread_cached
 from engine.geometry.mesh import MeshData, build_mesh
@@ -108,6 +109,8 @@ def build_deformer(spec: DeformerSpec, ctx: BuildContext) -> Basis:
     if spec.spread > 0.0:
         graph = ctx.surface(spec.params.get("objects"))
         basis = spread_cached(basis, graph, spec.spread, cache_beside(ctx.file))
+    if spec.params.get("half_space") is not None:
+        basis = keep_half_space(basis, ctx, spec.params["half_space"])
     if basis.delta is not None and not np.all(np.isfinite(basis.delta)):
         raise ctx.fail(f"'{spec.name}' produced non-finite displacements; check its geometry", spec.line)
     return basis

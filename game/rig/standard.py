@@ -338,6 +338,8 @@ def mirror(value: Any) -> Any:
             out["axis"] = [value["axis"][0], -value["axis"][1], -value["axis"][2]]
         if "move" in value:  # a pad's move, in the scene frame
             out["move"] = [-value["move"][0], *value["move"][1:]]
+        if "keep" in value:  # a half-space's kept side, in the scene frame
+            out["keep"] = {"+x": "-x", "-x": "+x"}[value["keep"]]
         return out
     if isinstance(value, list):
         return [mirror(v) for v in value]
@@ -376,6 +378,10 @@ def scaled(spec: Spec, scale: float, groups: dict[str, list[str]], frame: np.nda
         if key == "pads":  # centres turn with the OBJ's axes; moves are in the scene frame, so they only scale
             value = [{"center": {"at": p["center"]["at"], "offset": frame_vector(p["center"]["offset"], scale, frame)},
                       "radius": p["radius"] * scale, "move": frame_vector(p["move"], scale, None)} for p in value]
+        elif key == "half_space":  # its point turns with the OBJ's axes; 'keep' is in the scene frame
+            point = value["point"]
+            value = {"point": {"at": point["at"], "offset": frame_vector(point["offset"], scale, frame)},
+                     "keep": value["keep"], "blend": value["blend"] * scale}
         elif isinstance(value, dict) and "offset" in value:
             value = {"at": value["at"], "offset": frame_vector(value["offset"], scale, frame)}
         elif isinstance(value, list) and value and isinstance(value[0], dict):

@@ -18,7 +18,7 @@ import numpy as np
 from engine.core.schema import Field, check_mapping
 from engine.core.yamlio import LineList
 from engine.deform.basis import Basis
-from engine.deform.muscle import OBJECTS, muscle_basis
+from engine.deform.muscle import HALF_SPACE, OBJECTS, muscle_basis
 from engine.deform.registry import MUSCLES, BuildContext, DeformerType, register
 
 MAX_PADS = 64  # a limit on work per vertex, far above what a hand or a fit writes
@@ -81,7 +81,8 @@ PADS = register(DeformerType(
     "pads", MUSCLES,
     {"pads": Field("list", "the balls of tissue: a list of {center: point, radius: length, move: [x, y, z]}",
                    required=True),
-     "objects": OBJECTS},
+     "objects": OBJECTS,
+     "half_space": HALF_SPACE},
     _build,
     "Pads: soft balls of tissue, each moved along its own vector, fading smoothly to 0 at its rim.",
 ))

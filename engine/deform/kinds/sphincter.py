@@ -9,7 +9,7 @@ import numpy as np
 from engine.core.numeric import smoothstep
 from engine.core.schema import Field
 from engine.deform.basis import Basis
-from engine.deform.muscle import OBJECTS, SLIDE, muscle_basis
+from engine.deform.muscle import HALF_SPACE, OBJECTS, SLIDE, muscle_basis
 from engine.deform.registry import MUSCLES, BuildContext, DeformerType, register
 
 
@@ -86,7 +86,8 @@ SPHINCTER = register(DeformerType(
      "sector": Field("range", "only this angular part of the ring: [from, to] degrees counter-clockwise from "
                      "the right axis seen from the front, e.g. [180, 360] for the lower half"),
      "slide": SLIDE,
-     "objects": OBJECTS},
+     "objects": OBJECTS,
+     "half_space": HALF_SPACE},
     _build,
     "Sphincter (orbicularis oris/oculi): skin in an ellipse squeezed toward its centre, with falloff.",
 ))
