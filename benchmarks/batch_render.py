@@ -158,6 +158,7 @@ def run(quick: bool) -> Section:
         section.notes.append(f"pyrender skipped: {why}. `pip install pyrender` (bench extra) to compare.")
     section.tables.append(Table(["renderer", "workers", "images", "images/s", "setup s (slowest worker)"], rows,
                                 f"{SIZE}×{SIZE} PNG, {count} images per worker"))
-    section.goals.append(Goal("≥ 40 images/s with 2 workers (PNG included)", "≥ 40/s", f"{ours[2]['rate']:.1f}/s",
+    section.goals.append(Goal("≥ 40 images/s with 2 workers (PNG included), `render_offscreen` at 4× MSAA (mimika "
+                              "render's path; `mimika dataset`: Datasets)", "≥ 40/s", f"{ours[2]['rate']:.1f}/s",
                               ours[2]["rate"] >= GOAL))
     return section
