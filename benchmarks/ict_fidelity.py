@@ -291,6 +291,17 @@ needed a new kind, and every AU lost the creases its muscles' rims drew:
   the baked joy 0.91 happy (0.64 before; the artist's 0.98). The lips still do not touch at AU12 (the inner
   gaps 0.035 / 0.064 / 0.035 cm, the artist's 0.051 / 0.083 / 0.051). A 16-pad fit matched the field a little
   better (0.961) but read worse, so 12 were kept. The auto-rigged ICT gets 0.955/0.953 (ratio 1.07/1.08).
+- The smile's shading (#14). The renderer turns each normal to first order in the contractions (the derivative
+  at rest, engine/deform/influence.py), which drew our cheek's round flatter than its field: ICT's hand-rig joy
+  read 0.61 (3 yaws x 27 crops) with those normals and 0.84 with the same positions' exact normals. The artist's
+  joy through first-order normals still reads 0.94: its cheek turns 28° (ours 22°), the fold beside the nose wing
+  10° (ours 6°). Six more smile pads per side (18 in all, radii 1.2–1.8 cm, placed from the nostril and lip
+  corner) were fitted to mouthSmile minus AU12 plus 3x the first-order normal change against mouthSmile's exact
+  normal turn, on the cheek and fold beyond 1.2 cm of the lips: AU12 0.959/0.957 (ratio 1.04/1.04), the
+  auto-rigged ICT 0.955/0.953 (1.09/1.11); live joy 0.65 -> 0.87 on the hand rig, 0.89 -> 0.96 auto, the default
+  head 0.75 -> 0.72. Two of the pads, 0.3 cm apart beside the lip corner, carry the corner's crease and move the
+  corner 5 % further (at the landmarks AU12 0.95 -> 1.00 of the artist's on ICT); held still there the fit read
+  0.76. Fitting the displacement alone (12 more pads) read 0.62.
 - `AU26` (jaw drop, 0.966 before; now 0.971, ratio 0.92). The lip corners dropped 0.63 times as far as the lower
   lip (2.10 against 3.31 cm), the artist's 0.37 times (1.31 against 3.51): the modiolus holds the corner between
   the lips, so jawOpen opens an oval and dips the upper lip beside the corners (0.7–0.8 cm). `lips_part`'s `soft`

@@ -359,6 +359,12 @@ muscles:
       - {center: {at: lower_lip_center, offset: [-1.07, 1, -0.51]}, radius: 1.8, move: [-0.039, -0.151, 0.163]}
       - {center: {at: upper_lip_center, offset: [0.18, -0.36, -1.01]}, radius: 2.5, move: [0.045, 0.054, -0.049]}
       - {center: {at: upper_lip_center, offset: [-1.03, -0.13, -0.23]}, radius: 1.2, move: [-0.221, 0.037, -0.116]}
+      - {center: {at: nostril_R, offset: [0.08, 0.92, 0.65]}, radius: 1.8, move: [0.057, -0.069, 0.033]}
+      - {center: {at: lip_corner_R, offset: [-0.49, 0.83, 0.06]}, radius: 1.2, move: [0.039, 0.127, -0.161]}
+      - {center: {at: nostril_R, offset: [-0.57, 0.38, -0.52]}, radius: 1.2, move: [-0.101, 0.12, -0.028]}
+      - {center: {at: lip_corner_R, offset: [0.68, -0.13, -0.18]}, radius: 1.2, move: [0.323, -0.336, 0.179]}
+      - {center: {at: lip_corner_R, offset: [0.4, 0.15, -0.13]}, radius: 1.2, move: [-0.262, 0.258, -0.139]}
+      - {center: {at: nostril_R, offset: [-0.86, 2.18, -0.79]}, radius: 1.8, move: [-0.066, -0.003, 0.07]}
   - name: smile_pads_L
     type: pads
     wrinkles: 0
@@ -375,6 +381,12 @@ muscles:
       - {center: {at: lower_lip_center, offset: [1.07, 1, -0.51]}, radius: 1.8, move: [0.039, -0.151, 0.163]}
       - {center: {at: upper_lip_center, offset: [-0.18, -0.36, -1.01]}, radius: 2.5, move: [-0.045, 0.054, -0.049]}
       - {center: {at: upper_lip_center, offset: [1.03, -0.13, -0.23]}, radius: 1.2, move: [0.221, 0.037, -0.116]}
+      - {center: {at: nostril_L, offset: [-0.08, 0.92, 0.65]}, radius: 1.8, move: [-0.057, -0.069, 0.033]}
+      - {center: {at: lip_corner_L, offset: [0.49, 0.83, 0.06]}, radius: 1.2, move: [-0.039, 0.127, -0.161]}
+      - {center: {at: nostril_L, offset: [0.57, 0.38, -0.52]}, radius: 1.2, move: [0.101, 0.12, -0.028]}
+      - {center: {at: lip_corner_L, offset: [-0.68, -0.13, -0.18]}, radius: 1.2, move: [-0.323, -0.336, 0.179]}
+      - {center: {at: lip_corner_L, offset: [-0.4, 0.15, -0.13]}, radius: 1.2, move: [0.262, 0.258, -0.139]}
+      - {center: {at: nostril_L, offset: [0.86, 2.18, -0.79]}, radius: 1.8, move: [0.066, -0.003, 0.07]}
   - name: buccinator_R
     type: linear
     spread: 0.5

@@ -113,7 +113,7 @@ def test_gpu_matches_numpy_for_pads(tmp_path, gl_window):
     assert np.abs(gpu_n - cpu_n).max() <= 1e-3
 
 
-@pytest.mark.parametrize(("name", "most"), [("cheek_pads", 6), ("brow_pads", 16), ("smile_pads", 12),
+@pytest.mark.parametrize(("name", "most"), [("cheek_pads", 6), ("brow_pads", 16), ("smile_pads", 18),
                                             ("nose_pads", 16), ("lip_press", 16)])
 def test_the_rig_mirrors_scales_and_turns_its_pads(name, most):
     """AU6's, AU4's, AU12's, AU9's and AU23's pads in game/rig/standard.py: the left side is the mirror of the

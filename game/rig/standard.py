@@ -203,6 +203,22 @@ SIDED: list[Spec] = [
         {"center": at("lower_lip_center", -1.07, 1.0, -0.51), "radius": 1.8, "move": [-0.039, -0.151, 0.163]},
         {"center": at("upper_lip_center", 0.18, -0.36, -1.01), "radius": 2.5, "move": [0.045, 0.054, -0.049]},
         {"center": at("upper_lip_center", -1.03, -0.13, -0.23), "radius": 1.2, "move": [-0.221, 0.037, -0.116]},
+        # the fold's shading (#14): the renderer turns normals to first order in the moves, which flattened the
+        # cheek's round (live joy 0.65 where the same field baked, with exact normals, read 0.84). Fitted on the
+        # hand ICT rig after the 12 above: centres greedily among skin vertices within 3.5 cm of the cheek, nose
+        # wing and lip corner, radius 1.2/1.8/2.5 cm, 6 picked, written as offsets from the nearest of those
+        # landmarks; moves by ridge least squares (lambda 1e-3) against mouthSmile_R minus AU12R (cheek and fold
+        # weighted 3x) plus 3x the first-order normal change against mouthSmile_R's exact normal turn, on the
+        # cheek and fold away from the lips (1.2 cm). AU12R 0.959 (ratio 1.03 -> 1.04); live joy, 3 yaws x 27
+        # crops, 0.65 -> 0.87, auto rig 0.89 -> 0.96 (normal weight 1: 0.78; displacement alone, 12 pads: 0.62).
+        # The 4th and 5th, 0.3 cm apart, draw the lip corner's crease and carry the corner 5 % further; with the
+        # corner held still the fit read 0.76
+        {"center": at("nostril_R", 0.08, 0.92, 0.65), "radius": 1.8, "move": [0.057, -0.069, 0.033]},
+        {"center": at("lip_corner_R", -0.49, 0.83, 0.06), "radius": 1.2, "move": [0.039, 0.127, -0.161]},
+        {"center": at("nostril_R", -0.57, 0.38, -0.52), "radius": 1.2, "move": [-0.101, 0.120, -0.028]},
+        {"center": at("lip_corner_R", 0.68, -0.13, -0.18), "radius": 1.2, "move": [0.323, -0.336, 0.179]},
+        {"center": at("lip_corner_R", 0.40, 0.15, -0.13), "radius": 1.2, "move": [-0.262, 0.258, -0.139]},
+        {"center": at("nostril_R", -0.86, 2.18, -0.79), "radius": 1.8, "move": [-0.066, -0.003, 0.070]},
     ]},
     {"name": "buccinator_R", "type": "linear", "spread": 0.5,
      "attachment": at("lip_corner_R", -0.81, 2.04, -3.48),
