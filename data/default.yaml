@@ -431,6 +431,26 @@ muscles:
     angle: 16.45
     strength: 0.0967
     slide: true
+  - name: frown_pads_R
+    type: pads
+    wrinkles: 0
+    pads:
+      - {center: {at: lip_corner_R, offset: [-0.49, -1.39, -0.45]}, radius: 2.5, move: [-0.065, -0.072, 0.078]}
+      - {center: {at: lip_corner_R, offset: [-1.87, -0.1, -1.3]}, radius: 2.5, move: [-0.081, 0.213, 0.252]}
+      - {center: {at: lip_corner_R, offset: [-0.66, -1.94, -0.77]}, radius: 1.8, move: [0.107, 0.168, 0.284]}
+      - {center: {at: chin, offset: [-1.72, 0.81, -0.02]}, radius: 2.5, move: [0.044, 0.111, 0.215]}
+      - {center: {at: mouth_center, offset: [-1.37, -0.41, -0.07]}, radius: 1.8, move: [0.094, 0.117, 0.109]}
+      - {center: {at: lip_corner_R, offset: [0.32, -0.99, 0.26]}, radius: 1.2, move: [0.063, 0.136, 0.241]}
+  - name: frown_pads_L
+    type: pads
+    wrinkles: 0
+    pads:
+      - {center: {at: lip_corner_L, offset: [0.49, -1.39, -0.45]}, radius: 2.5, move: [0.065, -0.072, 0.078]}
+      - {center: {at: lip_corner_L, offset: [1.87, -0.1, -1.3]}, radius: 2.5, move: [0.081, 0.213, 0.252]}
+      - {center: {at: lip_corner_L, offset: [0.66, -1.94, -0.77]}, radius: 1.8, move: [-0.107, 0.168, 0.284]}
+      - {center: {at: chin, offset: [1.72, 0.81, -0.02]}, radius: 2.5, move: [-0.044, 0.111, 0.215]}
+      - {center: {at: mouth_center, offset: [1.37, -0.41, -0.07]}, radius: 1.8, move: [-0.094, 0.117, 0.109]}
+      - {center: {at: lip_corner_L, offset: [-0.32, -0.99, 0.26]}, radius: 1.2, move: [-0.063, 0.136, 0.241]}
   - name: depressor_labii_R
     type: linear
     spread: 1

@@ -57,8 +57,10 @@ action_units:
     L: {buccinator_L: 1.0}
   AU15:
     name: lip corner depressor
-    R: {depressor_anguli_R: 1.0}
-    L: {depressor_anguli_L: 1.0}
+    # the depressor draws the corner down; frown_pads arch the lower lip and bunch the skin below the corner and
+    # the chin forward (ICT's mouthFrown, game/rig/standard.py)
+    R: {depressor_anguli_R: 1.0, frown_pads_R: 1.0}
+    L: {depressor_anguli_L: 1.0, frown_pads_L: 1.0}
   AU16:
     name: lower lip depressor
     muscles: {jaw: 0.025}

@@ -114,9 +114,9 @@ def test_gpu_matches_numpy_for_pads(tmp_path, gl_window):
 
 
 @pytest.mark.parametrize(("name", "most"), [("cheek_pads", 6), ("brow_pads", 16), ("smile_pads", 18),
-                                            ("nose_pads", 16), ("lip_press", 16)])
+                                            ("nose_pads", 16), ("lip_press", 16), ("frown_pads", 6)])
 def test_the_rig_mirrors_scales_and_turns_its_pads(name, most):
-    """AU6's, AU4's, AU12's, AU9's and AU23's pads in game/rig/standard.py: the left side is the mirror of the
+    """AU6's, AU4's, AU12's, AU9's, AU23's and AU15's pads in game/rig/standard.py: the left side is the mirror of the
     right, lengths and moves scale with the head, centres' offsets turn into the OBJ's axes while moves stay in the
     scene frame."""
     frame = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]])  # rows right, up, front: +z up

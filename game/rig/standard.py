@@ -230,6 +230,31 @@ SIDED: list[Spec] = [
      "insertion": at("lip_corner_R", -0.3, -0.17, -0.86), "angle": 19.9, "strength": 0.1475},
     {"name": "depressor_anguli_R", "type": "linear", "spread": 1.5, "attachment": at("chin", -5.14, -2.7, -3.23),
      "insertion": at("lip_corner_R", -0.6, -0.38, -0.61), "angle": 16.45, "strength": 0.1301, "slide": True},
+    # AU15's soft tissue (engine/deform/kinds/pads.py): the depressor anguli draws the corner down and back, and the
+    # lower lip beside it with it, so the lip line stays straight and tips; ICT's mouthFrown drops the corner
+    # (0.46 cm) but the lower lip half way to the midline only 0.10 cm (ours 0.24), an arch, and the skin below the
+    # corner and the chin bunch forward (+0.17 / +0.07 cm; ours went 0.19 cm back) into the bulge of a sad mouth.
+    # Fitted on the hand ICT rig: centres greedily (group matching pursuit) among ~250 skin vertices within 3.5 cm
+    # of the lip corner, lip centres, mouth centre and chin, radius 0.8/1.2/1.8/2.5 cm, written as offsets from the
+    # nearest of those landmarks; moves by ridge least squares (lambda 1e-3) against mouthFrown_R minus the
+    # depressor anguli, within 3 cm of those landmarks weighted 3x. Of the 10 picked, the four on the upper lip and
+    # the cheek above the corner (AU15R 0.921 -> 0.935) were dropped: they lifted the cheek beside the corner and
+    # the bundled head's sadness read 0.50 with them, 0.59 without (0.61 with no pads), and the six refitted.
+    # AU15R 0.874 -> 0.921 (ratio 1.15 -> 1.04; auto rig 0.867 -> 0.918, 1.22 -> 1.11); sadness read
+    # (benchmarks/expression_reading.py) 0.88 -> 0.90 on the hand ICT rig, 0.75 -> 0.76 auto, 0.61 -> 0.62 on the
+    # bundled head, 0.52 -> 0.63 on MakeHuman's auto rig (0.47 -> 0.44 hand, noise). No skin lines from it
+    # ('wrinkles: 0'): the bunching drew creases from the corner down, which the artist's frown lacks. Not
+    # calibrated (no REACH_CM entry): moves scale with the head
+    {"name": "frown_pads_R", "type": "pads", "wrinkles": 0, "pads": [
+        # below and lateral to the corner, and the chin beside the midline: pushed forward and up (the bulge)
+        {"center": at("lip_corner_R", -0.49, -1.39, -0.45), "radius": 2.5, "move": [-0.065, -0.072, 0.078]},
+        {"center": at("lip_corner_R", -1.87, -0.1, -1.3), "radius": 2.5, "move": [-0.081, 0.213, 0.252]},
+        {"center": at("lip_corner_R", -0.66, -1.94, -0.77), "radius": 1.8, "move": [0.107, 0.168, 0.284]},
+        {"center": at("chin", -1.72, 0.81, -0.02), "radius": 2.5, "move": [0.044, 0.111, 0.215]},
+        # the lower lip between the corner and the midline: held up and forward, so the lip line arches
+        {"center": at("mouth_center", -1.37, -0.41, -0.07), "radius": 1.8, "move": [0.094, 0.117, 0.109]},
+        {"center": at("lip_corner_R", 0.32, -0.99, 0.26), "radius": 1.2, "move": [0.063, 0.136, 0.241]},
+    ]},
     # origin on the mandible's lower border lateral to the symphysis, insertion in the lower lip
     {"name": "depressor_labii_R", "type": "linear", "spread": 1.0, "attachment": at("chin", -1.79, -1.78, -2.47),
      "insertion": at("lower_lip_center", -0.86, 0.07, -0.34), "angle": 23.85, "falloff_start": 3.64,
