@@ -75,16 +75,16 @@ same (chosen, not fitted). The class picked is the top class of the mean probabi
 
 How to read it: the ± is how far one view and crop can land from the mean (median 0.07, up to 0.20), not how well
 the mean is known. The mean is steady: read over other views (yaws -3°, -1°, +1°, +3°, the same crops), the cells
-moved by 0.01 (median), at most 0.04, so differences under 0.05 mean nothing; a class picked by a near tie can
-flip (ICT's neutral picks sad here, neutral at the other views). The field-by-field comparison with the artist's
-shapes is docs/fidelity.md. The classifier judges the artist's shapes too, so the row to compare with is ICT's ARKit
-row, and each head's neutral column is that head's baseline. On a bald, untextured head it recognises joy and
-sadness on the artist's shapes, and anger at about 0.5; surprise, fear and disgust, which in photographs come
-with wrinkles and a tense face, it does not recognise there, the artist's or ours. ICT's hand rig reads joy well
-below the auto rig and the artist's shapes; its one front reading (0.84) was a lucky crop: the front render's 27
-crops average 0.74, the -2° view's 0.55. The Lee Perry-Smith scan has its eyes closed and its own neutral shading in
-the texture, which moves no muscle can change. The auto-rigged heads' cameras frame the face closer than the hand
-scenes' (the rig aims them at the face), so their neutral baselines differ.
+moved by 0.01 (median), at most 0.04, so differences under 0.05 mean nothing; a class picked by a near tie can flip
+(ICT's neutral picks sad here, neutral at the other views). The field-by-field comparison with the artist's shapes
+is docs/fidelity.md. The classifier judges the artist's shapes too, so the row to compare with is ICT's ARKit row,
+and each head's neutral column is that head's baseline. On a bald, untextured head it recognises joy and sadness on
+the artist's shapes, and anger at about 0.5; surprise, fear and disgust, which in photographs come with wrinkles and
+a tense face, it does not recognise there, the artist's or ours. ICT's hand rig's joy read 0.65 before its smile
+pads were fitted to the artist's fold and its shading (the renderer turns normals to first order, which flattened
+the cheek's round); its one front reading had been a lucky 0.84. The Lee Perry-Smith scan has its eyes closed and
+its own neutral shading in the texture, which moves no muscle can change. The auto-rigged heads' cameras frame the
+face closer than the hand scenes' (the rig aims them at the face), so their neutral baselines differ.
 
 The renders draw skin lines where the skin is compressed (docs/scene-format.md, "Wrinkles"), as `mimika render`
 does; the crow's feet are drawn at half strength (the orbital orbicularis' `wrinkles: 0.5`): at full strength they
