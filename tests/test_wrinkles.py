@@ -162,8 +162,9 @@ def test_no_wrinkles_option_turns_the_scene_lines_off(tmp_path):
 
 def test_zones_draw_no_lines_unless_asked_and_muscles_do(tmp_path):
     """A zone's 'wrinkles' defaults to 0 (the thesis' lip-corner triangle drew rings where it ends), a muscle's to
-    1; the standard rig turns them off for the tissue that bulges (zygomatic, smile pads) and the lip stretch, and
-    halves the crow's feet."""
+    1; the standard rig turns them off for the tissue that bulges (zygomatic, smile pads), the lip stretch and the
+    frown's pads (they drew creases down from the corners that the artist's frown lacks), and halves the crow's
+    feet."""
     from engine.scene.spec import load_scene_spec
 
     assert [d.wrinkles for d in load_scene_spec(grid_scene(tmp_path)).deformers] == [0.0, 0.0, 0.0]
@@ -171,7 +172,7 @@ def test_zones_draw_no_lines_unless_asked_and_muscles_do(tmp_path):
     spec = load_scene_spec(DEFAULT_SCENE)
     off = {d.name for d in spec.deformers if d.wrinkles == 0.0}
     assert off == {d.name for d in spec.deformers if d.kind.section.name == "zones"} | {
-        f"{m}_{s}" for m in ("zygomatic_major", "smile_pads", "risorius") for s in "RL"}
+        f"{m}_{s}" for m in ("zygomatic_major", "smile_pads", "risorius", "frown_pads") for s in "RL"}
     half = {d.name for d in spec.deformers if d.wrinkles == 0.5}
     assert half == {"orbicularis_oculi_R", "orbicularis_oculi_L"}  # the crow's feet at half strength
     assert all(d.wrinkles == 1.0 for d in spec.deformers if d.name not in off | half)
