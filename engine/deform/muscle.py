@@ -6,7 +6,7 @@ from typing import Any
 
 import numpy as np
 
-from engine.core.numeric import slide
+from engine.core.numeric import slide, smoothstep
 from engine.core.schema import Field
 from engine.deform.basis import ADD, ROTATE, Basis
 from engine.deform.registry import BuildContext
@@ -62,8 +62,7 @@ def half_space_weight(x: np.ndarray, plane: float, keep: str, blend: float) -> n
     both flat (no crease), and a mirrored pair's weights sum to 1 everywhere, so the two sides firing together
     move the skin about the plane as the unclipped pair does where their fields are alike."""
     side = 1.0 if keep == "+x" else -1.0
-    t = np.clip(side * (np.asarray(x, dtype=np.float64) - plane) / blend + 0.5, 0.0, 1.0)
-    return t * t * (3.0 - 2.0 * t)
+    return smoothstep(side * (np.asarray(x, dtype=np.float64) - plane) / blend + 0.5)
 
 
 def keep_half_space(basis: Basis, ctx: BuildContext, half: dict[str, Any]) -> Basis:

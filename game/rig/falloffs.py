@@ -86,8 +86,12 @@ def _lip_band(spec: dict[str, Any], ref: dict[str, Any], landmarks: dict[str, An
     names = ("upper_lip_center", "lower_lip_center", spec["insertion"]["at"])
     if not all(n in landmarks for n in names):
         return None
-    ref_point = lambda n: np.asarray(REFERENCE_CM[n], dtype=np.float64) * scale  # noqa: E731
-    here_point = lambda n: np.asarray(landmarks[n], dtype=np.float64)  # noqa: E731
+    def ref_point(name: str) -> np.ndarray:
+        return np.asarray(REFERENCE_CM[name], dtype=np.float64) * scale
+
+    def here_point(name: str) -> np.ndarray:
+        return np.asarray(landmarks[name], dtype=np.float64)
+
     corner_ref, mid_ref = dists(ref_point, ref_point(ref["attachment"]["at"])
                                 + np.asarray(ref["attachment"]["offset"]) * scale, "R")
     side = spec["insertion"]["at"][-1]

@@ -240,7 +240,7 @@ SIDED: list[Spec] = [
     # depressor anguli, within 3 cm of those landmarks weighted 3x. Of the 10 picked, the four on the upper lip and
     # the cheek above the corner (AU15R 0.921 -> 0.935) were dropped: they lifted the cheek beside the corner and
     # the bundled head's sadness read 0.50 with them, 0.59 without (0.61 with no pads), and the six refitted.
-    # AU15R 0.874 -> 0.921 (ratio 1.15 -> 1.04; auto rig 0.867 -> 0.918, 1.22 -> 1.11); sadness read
+    # AU15R 0.874 -> 0.925 (ratio 1.15 -> 1.04; auto rig 0.867 -> 0.918, 1.22 -> 1.11); sadness read
     # (benchmarks/expression_reading.py) 0.88 -> 0.90 on the hand ICT rig, 0.75 -> 0.76 auto, 0.61 -> 0.62 on the
     # bundled head, 0.52 -> 0.63 on MakeHuman's auto rig (0.47 -> 0.44 hand, noise). No skin lines from it
     # ('wrinkles: 0'): the bunching drew creases from the corner down, which the artist's frown lacks. Not
