@@ -81,9 +81,13 @@ is docs/fidelity.md. The classifier judges the artist's shapes too, so the row t
 and each head's neutral column is that head's baseline. On a bald, untextured head it recognises joy and sadness on
 the artist's shapes, and anger at about 0.5; surprise, fear and disgust, which in photographs come with wrinkles and
 a tense face, it does not recognise there, the artist's or ours. ICT's hand rig's joy read 0.65 before its smile
-pads were fitted to the artist's fold and its shading (the renderer turns normals to first order, which flattened
-the cheek's round); its one front reading had been a lucky 0.84. The Lee Perry-Smith scan has its eyes closed and
-its own neutral shading in the texture, which moves no muscle can change. The auto-rigged heads' cameras frame the
+pads were fitted to the artist's fold and its shading (the renderer then turned normals to first order, which
+flattened the cheek's round), 0.87 after; its one front reading had been a lucky 0.84. Since the renderer draws
+the deformed triangles' own normals (shaders/normals_tf.vert), joy reads higher on every head (ICT hand 0.87 ->
+0.93, auto 0.96 -> 0.98, default 0.72 -> 0.74, Lee Perry-Smith 0.83 -> 0.92), sadness and anger mostly so, while
+MakeHuman's surprise fell from 0.66 to 0.37 (its spread is ±0.18) and the default head's fear from 0.43 to 0.32.
+The Lee Perry-Smith scan has its eyes closed and its own neutral shading in the texture, which moves no muscle can
+change. The auto-rigged heads' cameras frame the
 face closer than the hand scenes' (the rig aims them at the face), so their neutral baselines differ.
 
 The renders draw skin lines where the skin is compressed (docs/scene-format.md, "Wrinkles"), as `mimika render`

@@ -301,7 +301,9 @@ needed a new kind, and every AU lost the creases its muscles' rims drew:
   auto-rigged ICT 0.955/0.953 (1.09/1.11); live joy 0.65 -> 0.87 on the hand rig, 0.89 -> 0.96 auto, the default
   head 0.75 -> 0.72. Two of the pads, 0.3 cm apart beside the lip corner, carry the corner's crease and move the
   corner 5 % further (at the landmarks AU12 0.95 -> 1.00 of the artist's on ICT); held still there the fit read
-  0.76. Fitting the displacement alone (12 more pads) read 0.62.
+  0.76. Fitting the displacement alone (12 more pads) read 0.62. The renderer now draws the deformed triangles'
+  own normals (shaders/normals_tf.vert; first-order ones were off by up to 71° where the jaw opens): live joy
+  0.87 -> 0.93 on the hand rig, 0.96 -> 0.98 auto, with the same pads.
 - `AU26` (jaw drop, 0.966 before; now 0.971, ratio 0.92). The lip corners dropped 0.63 times as far as the lower
   lip (2.10 against 3.31 cm), the artist's 0.37 times (1.31 against 3.51): the modiolus holds the corner between
   the lips, so jawOpen opens an oval and dips the upper lip beside the corners (0.7–0.8 cm). `lips_part`'s `soft`

@@ -1,11 +1,11 @@
 """Figure 6: a face that holds still is deformed once, not every frame (engine/gl/renderer.py).
 
-When no contraction changed since the last frame (the camera turns, the editor redraws for a key or the mouse),
-the renderer draws positions and normals that transform feedback captured into a buffer with one run of the
-muscle loop, through a plain vertex shader, instead of running the loop again per vertex. Synthetic heads
-(benchmarks/synthetic.py), 32 muscles, clay mode, 1280×720 offscreen, no MSAA; each frame ends with glFinish.
-"moving": every contraction new each frame (the loop runs in the draw); "still": the same contractions as the
-frame before (the captured buffer is drawn). Both images are compared: they must be identical.
+Every frame draws positions that transform feedback deformed into a buffer with one run of the muscle loop per
+vertex, and the normals a second pass made of them. When no contraction changed since the last frame (the camera
+turns, the editor redraws for a key or the mouse) neither pass runs again. Synthetic heads (benchmarks/synthetic.py),
+32 muscles, clay mode, 1280×720 offscreen, no MSAA; each frame ends with glFinish. "moving": every contraction new
+each frame (both passes, then the draw); "still": the same contractions as the frame before (the draw alone). Both
+images are compared: they must be identical.
 """
 
 from __future__ import annotations

@@ -1,11 +1,12 @@
 #version 330 core
 #include "deform.glsl"
 
+// Positions deformed by deform_tf.vert and normals made of them by normals_tf.vert, bound from the buffers they
+// were captured into (engine/gl/renderer.py): no deformation runs here.
 in vec3 a_position;
 in vec3 a_normal;
 in vec2 a_uv;
 in vec4 a_tangent;
-in ivec2 a_span;
 
 uniform mat4 u_view;
 uniform mat4 u_projection;
@@ -21,10 +22,8 @@ out vec2 v_uv;
 // skin lines (face.frag): each family's phase, fixed to the skin by the rest position, and its weight
 out vec4 v_phase;
 out vec4 v_lines;
-#ifdef PRE_DEFORMED
 in vec3 a_rest;      // the rest position, bound beside the captured buffer
 in vec4 a_lines;     // captured with the deformation (deform_tf.vert)
-#endif
 #endif
 #ifdef CLASS_IDS
 // datasets only (engine/gl/passes.py): a class id per vertex, written by face.frag as a second colour output
@@ -33,22 +32,11 @@ flat out uint v_class;
 #endif
 
 void main() {
-    vec3 p;
-    vec3 n;
-#ifdef PRE_DEFORMED
-    p = a_position;  // deformed already, by deform_tf.vert into the buffer bound here
-    n = a_normal;
+    vec3 p = a_position;
+    vec3 n = a_normal;
 #ifdef WRINKLES
     v_phase = skin_phases(a_rest);
     v_lines = a_lines;
-#endif
-#elif defined(WRINKLES)
-    vec3 strain;
-    deform(a_position, a_normal, a_span, p, n, strain);
-    v_lines = line_weights(a_position, a_normal, strain);
-    v_phase = skin_phases(a_position);
-#else
-    deform(a_position, a_normal, a_span, p, n);
 #endif
     vec4 view = u_view * vec4(p, 1.0);
     v_view_pos = view.xyz;

@@ -106,7 +106,7 @@ def test_zone_shape_tutorial_installed_as_a_package_works_everywhere(tmp_path, d
     for name, extra in (("rest", []), ("lifted", ["--set", "cheek_R=1"]), ("outlined", ["--zones"])):
         mimika("render", "scene.yaml", "--out", f"{name}.png", "--size", "256x256", "--no-plugins", *extra)
         images[name] = np.asarray(Image.open(tmp_path / f"{name}.png")).astype(int)
-    moved = np.abs(images["lifted"] - images["rest"]).max(axis=2) > 20
+    moved = np.abs(images["lifted"] - images["rest"]).max(axis=2) > 10  # a lifted patch: shading, little outline
     outlined = np.abs(images["outlined"] - images["rest"]).max(axis=2) > 20
     assert moved.sum() > 30 and outlined.sum() > 30, "the bump must move the cheek and draw its outline"
     rows, cols = np.nonzero(moved)

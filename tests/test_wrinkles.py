@@ -4,7 +4,6 @@ still-frame path draws the same pixels."""
 
 from __future__ import annotations
 
-import ctypes
 from dataclasses import replace
 
 import numpy as np
@@ -35,8 +34,6 @@ def test_triangle_strain_of_a_uniform_gradient_is_exact():
 def _feedback(scene, contractions: np.ndarray):
     """(the skin-line weights per render vertex read back from the transform-feedback buffer, the twin's): the
 strain sum and everything line_weights makes of it."""
-    from pyglet import gl
-
     from engine.ecs.components import DeformState
     from engine.ecs.runtime import make_app
     from engine.ecs.world import names, set_contraction
@@ -49,12 +46,7 @@ strain sum and everything line_weights makes of it."""
         for name, value in zip(names(), contractions, strict=True):
             set_contraction(name, value)
         render_offscreen(app, 32, 32, samples=0)  # selection + upload, like a frame
-        renderer._capture()  # what a still frame draws: deform_tf.vert's outputs
-        n = renderer.gpu.vertex_count
-        out = np.zeros((n, 10), np.float32)
-        gl.glBindBuffer(gl.GL_COPY_READ_BUFFER, renderer._deformed)
-        gl.glGetBufferSubData(gl.GL_COPY_READ_BUFFER, 0, out.nbytes, out.ctypes.data_as(ctypes.c_void_p))
-        gl.glBindBuffer(gl.GL_COPY_READ_BUFFER, 0)
+        out = renderer.deformed()[0]  # what the frame drew: deform_tf.vert's outputs
         state = app.get(DeformState)
         mesh = scene.mesh
         entries = renderer.gpu._strains(state.influence)
@@ -64,7 +56,7 @@ strain sum and everything line_weights makes of it."""
     finally:
         app.stop()
         renderer.delete()
-    return out[:, 6:].astype(np.float64), cpu
+    return out[:, 3:].astype(np.float64), cpu
 
 
 @pytest.mark.parametrize("scene_name", ["grid", "makehuman.yaml"])

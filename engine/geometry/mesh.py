@@ -70,6 +70,27 @@ def face_normal_sums(positions: np.ndarray, triangles: np.ndarray) -> np.ndarray
     return sums
 
 
+def smooth_normals(positions: np.ndarray, triangles: np.ndarray) -> np.ndarray:
+    """Unit area-weighted normals at each position: the rest normals, and the renderer's normals of a deformed
+    face (shaders/normals_tf.vert is the twin)."""
+    return normalize(face_normal_sums(positions, triangles))
+
+
+def normal_fans(vertex_pos: np.ndarray, indices: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """What shaders/normals_tf.vert sums: per render vertex an (offset, count) span into pairs, and the pairs,
+    the other two corners (render vertices, in winding order) of each triangle around its welded position.
+    Summing cross(b - p, c - p) over a vertex's pairs is face_normal_sums at its position, seams included."""
+    tris = np.asarray(indices, dtype=np.int64).reshape(-1, 3)
+    centre = np.asarray(vertex_pos, dtype=np.int64)[tris].ravel()  # corner k of triangle t at 3t + k
+    # cross(b - a, c - a) is the same for the three rotations of a triangle's corners
+    others = np.stack([tris[:, [1, 2]], tris[:, [2, 0]], tris[:, [0, 1]]], axis=1).reshape(-1, 2)
+    pairs = np.ascontiguousarray(others[np.argsort(centre, kind="stable")], dtype=np.int32)
+    count = np.bincount(centre, minlength=int(vertex_pos.max(initial=-1)) + 1)
+    start = np.cumsum(count) - count
+    spans = np.stack([start[vertex_pos], count[vertex_pos]], axis=1).astype(np.int32)
+    return spans, pairs
+
+
 def build_mesh(obj: ObjData, draw: list[str], up: str, front: str, cache: Path | None = None) -> MeshData:
     """Triangles of the ``draw`` parts, split per distinct (position, uv) for rendering. With a ``cache`` folder
     (engine.core.cache; a scene's) the split, normals and tangents are kept there, keyed by the corners,
@@ -144,7 +165,7 @@ def _split(rest: np.ndarray, uvs: np.ndarray, cv: np.ndarray, ct: np.ndarray) ->
     vertex_pos = unique_keys // span
     uv_index = unique_keys % span - 1
     vertex_uv = np.where(uv_index[:, None] >= 0, uvs[np.clip(uv_index, 0, None)], 0.0).astype(np.float32)
-    normals = normalize(face_normal_sums(rest, cv.reshape(-1, 3)))
+    normals = smooth_normals(rest, cv.reshape(-1, 3))
     indices = inverse.astype(np.uint32)
     tangents = vertex_tangents(rest[vertex_pos], vertex_uv, normals[vertex_pos], indices.reshape(-1, 3))
     return {"vertex_pos": vertex_pos, "vertex_uv": vertex_uv, "indices": indices, "normals": normals,

@@ -16,7 +16,7 @@ from pyglet import gl
 from engine.core.cache import cached, key_of, source_digest
 from engine.deform import strain
 from engine.deform.influence import Influence
-from engine.geometry.mesh import MeshData
+from engine.geometry.mesh import MeshData, normal_fans
 
 
 def _gen(fn) -> int:
@@ -156,6 +156,14 @@ class GpuMesh:
         self._buffers = {name: _buffer(data) for name, (data, _) in self._arrays.items()}
         self._span_buffer = _buffer(np.zeros((self.vertex_count, 2), np.int32), gl.GL_DYNAMIC_DRAW)
         self.index_buffer = _buffer(mesh.indices)
+        # the triangles around each vertex, for the exact normals of a deformed face (shaders/normals_tf.vert)
+        fan_spans, fan_pairs = normal_fans(vp, mesh.indices)
+        self._fan_buffer = _buffer(fan_spans)
+        self._fan_tbo = _buffer(fan_pairs if len(fan_pairs) else np.zeros((1, 2), np.int32))
+        self._fan_texture = _gen(gl.glGenTextures)
+        gl.glBindTexture(gl.GL_TEXTURE_BUFFER, self._fan_texture)
+        gl.glTexBuffer(gl.GL_TEXTURE_BUFFER, gl.GL_RG32I, self._fan_tbo)
+        gl.glBindTexture(gl.GL_TEXTURE_BUFFER, 0)
         self._vaos: dict[int, int] = {}
         self.influence_tbo = _gen(gl.glGenBuffers)
         self.influence_texture = _gen(gl.glGenTextures)
@@ -188,11 +196,12 @@ class GpuMesh:
             gl.glBindBuffer(gl.GL_ARRAY_BUFFER, self._buffers[name])
             gl.glEnableVertexAttribArray(loc)
             gl.glVertexAttribPointer(loc, size, gl.GL_FLOAT, gl.GL_FALSE, 0, None)
-        loc = gl.glGetAttribLocation(program_id, b"a_span")
-        if loc >= 0:
-            gl.glBindBuffer(gl.GL_ARRAY_BUFFER, self._span_buffer)
-            gl.glEnableVertexAttribArray(loc)
-            gl.glVertexAttribIPointer(loc, 2, gl.GL_INT, 0, None)
+        for name, buffer in ((b"a_span", self._span_buffer), (b"a_fan", self._fan_buffer)):
+            loc = gl.glGetAttribLocation(program_id, name)
+            if loc >= 0:
+                gl.glBindBuffer(gl.GL_ARRAY_BUFFER, buffer)
+                gl.glEnableVertexAttribArray(loc)
+                gl.glVertexAttribIPointer(loc, 2, gl.GL_INT, 0, None)
         gl.glBindBuffer(gl.GL_ELEMENT_ARRAY_BUFFER, self.index_buffer)
         gl.glBindVertexArray(0)
         self._vaos[program_id] = vao
@@ -254,13 +263,18 @@ class GpuMesh:
         gl.glActiveTexture(gl.GL_TEXTURE0 + unit)
         gl.glBindTexture(gl.GL_TEXTURE_BUFFER, self.influence_texture)
 
+    def bind_fans(self, unit: int) -> None:
+        gl.glActiveTexture(gl.GL_TEXTURE0 + unit)
+        gl.glBindTexture(gl.GL_TEXTURE_BUFFER, self._fan_texture)
+
     def draw_group(self, first: int, count: int, mode: int = gl.GL_TRIANGLES) -> None:
         gl.glDrawElements(mode, count, gl.GL_UNSIGNED_INT, ctypes.c_void_p(first * 4))
 
     def delete(self) -> None:
-        bufs = [*self._buffers.values(), self._span_buffer, self.index_buffer, self.influence_tbo]
+        bufs = [*self._buffers.values(), self._span_buffer, self.index_buffer, self.influence_tbo,
+                self._fan_buffer, self._fan_tbo]
         gl.glDeleteBuffers(len(bufs), (gl.GLuint * len(bufs))(*bufs))
-        texs = [self.influence_texture] + [t for pair in self.textures.values() for t in pair if t]
+        texs = [self.influence_texture, self._fan_texture] + [t for pair in self.textures.values() for t in pair if t]
         gl.glDeleteTextures(len(texs), (gl.GLuint * len(texs))(*texs))
         if self._vaos:
             vaos = list(self._vaos.values())

@@ -10,6 +10,7 @@ import numpy as np
 from pyglet import gl
 
 from engine.deform.bounds import DisplacementBound
+from engine.deform.influence import MAX_DEFORMERS, MAX_ROTATIONS
 from engine.deform.strain import FAMILIES, Wrinkles, skin_origin
 from engine.geometry.mesh import MeshData
 from engine.geometry.objfile import Material
@@ -18,7 +19,7 @@ from engine.gl.lights import DEFAULT_LIGHTS, LightRig
 from engine.gl.meshgpu import GpuMesh, _buffer, _gen, upload
 from engine.gl.program import Program, ProgramCache, Uniforms
 
-INFLUENCE_UNIT, DIFFUSE_UNIT, NORMAL_UNIT = 0, 1, 2
+INFLUENCE_UNIT, DIFFUSE_UNIT, NORMAL_UNIT, FANS_UNIT, DEFORMED_UNIT = 0, 1, 2, 3, 4
 WIRE_COLOUR = (0.1, 0.12, 0.14, 1.0)
 MATERIALS_BINDING = 3  # uniform buffer binding point of the material table (0 is pyglet's WindowBlock: the 2D HUD)
 ZONE_COLOURS = [(0.95, 0.35, 0.25), (0.25, 0.75, 0.95), (0.35, 0.9, 0.35), (0.95, 0.8, 0.2), (0.8, 0.4, 0.95),
@@ -77,9 +78,12 @@ def _set_skin(program: Program, u: Uniforms, skin: dict[str, np.ndarray] | None)
     program.stop()
 
 
-def _set_deformation(program: Program, u: Uniforms, deformation: tuple[np.ndarray, ...] | None) -> None:
-    if deformation is None:
-        return
+# what a renderer deforms with before its first set_deformation: the rest pose (every rotation the identity)
+REST = (np.zeros(MAX_DEFORMERS, np.float32), np.tile(np.eye(3, dtype=np.float32), (MAX_ROTATIONS, 1, 1)),
+        np.zeros((MAX_ROTATIONS, 3), np.float32))
+
+
+def _set_deformation(program: Program, u: Uniforms, deformation: tuple[np.ndarray, ...]) -> None:
     program.use()
     u.floats("u_contraction", deformation[0])
     u.mat3s("u_rotation", deformation[1])
@@ -102,26 +106,43 @@ class Renderer:
         self.gpu = GpuMesh(mesh, warnings, cache, strain=self._skin is not None)
         self.batches, materials, maps = self._batches()
         sizes = {"MAX_MATERIALS": max(len(materials), 1), **({"WRINKLES": 1} if self._skin is not None else {})}
-        # Two builds of the face shader: deforming per vertex (frames where a contraction moves), and drawing
-        # positions deformed once into a buffer by transform feedback (frames where nothing moved: the muscle
-        # loop is most of a frame's vertex work, and at 1M vertices on a software GPU most of the frame).
-        self.face = self.programs.get("face.vert", "face.frag", sizes)
-        self.face_u = Uniforms(self.face)
         self._sizes = sizes
-        self.still: Program | None = None  # built on the first still frame: a one-frame render never needs it
+        # Every frame is drawn from buffers: transform feedback deforms each render vertex once (deform_tf.vert),
+        # a second pass makes the deformed surface's normals (normals_tf.vert), and face.* draws them. A face
+        # that holds still skips both passes: the muscle loop is most of a frame's vertex work, and at 1M
+        # vertices on a software GPU most of the frame.
+        skin = self._skin is not None
+        self._stride = 7 if skin else 3  # floats per deformed vertex: the position (+ the 4 skin-line weights)
+        self.feedback = self.programs.feedback("deform_tf.vert", ["tf_position", *(["tf_lines"] if skin else [])],
+                                               {"WRINKLES": 1} if skin else None)
+        self.feedback_u = Uniforms(self.feedback)
+        _bind_units(self.feedback, self.feedback_u)
+        _set_skin(self.feedback, self.feedback_u, self._skin)
+        self.normals = self.programs.feedback("normals_tf.vert", ["tf_normal"])
+        self.normals_u = Uniforms(self.normals)
+        self.normals.use()
+        self.normals_u.int("u_fans", FANS_UNIT)
+        self.normals_u.int("u_deformed", DEFORMED_UNIT)
+        self.normals.stop()
+        self._deformed = _buffer(np.zeros((self.gpu.vertex_count, self._stride), np.float32), gl.GL_DYNAMIC_COPY)
+        self._deformed_normals = _buffer(np.zeros((self.gpu.vertex_count, 3), np.float32), gl.GL_DYNAMIC_COPY)
+        self._deformed_texture = _gen(gl.glGenTextures)
+        gl.glBindTexture(gl.GL_TEXTURE_BUFFER, self._deformed_texture)
+        gl.glTexBuffer(gl.GL_TEXTURE_BUFFER, gl.GL_R32F, self._deformed)
+        gl.glBindTexture(gl.GL_TEXTURE_BUFFER, 0)
         # the per-material values go up once, not per frame: a draw sets one index
         self._materials_ubo = _gen(gl.glGenBuffers)
         table = material_table(materials, maps)
         gl.glBindBuffer(gl.GL_UNIFORM_BUFFER, self._materials_ubo)
         gl.glBufferData(gl.GL_UNIFORM_BUFFER, table.nbytes, table.ctypes.data, gl.GL_STATIC_DRAW)
         gl.glBindBuffer(gl.GL_UNIFORM_BUFFER, 0)
-        _bind_units(self.face, self.face_u)
-        _set_skin(self.face, self.face_u, self._skin)
+        self._class_buffer = 0  # with write_classes: the per-vertex class ids of the CLASS_IDS build
+        self._make_face_program()
         self.overlay = self.programs.get("overlay.vert", "overlay.frag")
         self.overlay_u = Uniforms(self.overlay)
-        self._deformation: tuple[np.ndarray, ...] | None = None  # the last set_deformation's arrays
-        self._moved = True  # the last set_deformation changed something: deform per vertex this frame
-        self._captured = (-2, None)  # (influence version, deformation) the buffer holds
+        self._deformation: tuple[np.ndarray, ...] = REST  # the last set_deformation's arrays
+        self._captured: tuple[int, tuple[np.ndarray, ...] | None] = (-2, None)  # (influence version,
+        # deformation) the buffers hold
         self._overlay_vao = _gen(gl.glGenVertexArrays)
         self._overlay_vbo = _buffer(np.zeros((1, 3), np.float32), gl.GL_DYNAMIC_DRAW)
         self._overlays: list[tuple[int, int]] = []  # (first vertex, count) per zone polygon
@@ -130,7 +151,6 @@ class Renderer:
         self._mesh_bound: tuple[int, DisplacementBound | None] = (-2, None)  # (influence version, bound)
         self._overlay_box: tuple[np.ndarray, np.ndarray] | None = None
         self._last_view: tuple[np.ndarray, np.ndarray, bool] | None = None  # view, projection, zones shown
-        self._class_buffer = 0  # with write_classes: the per-vertex class ids of the CLASS_IDS build
         self.lights: LightRig = DEFAULT_LIGHTS  # set before a draw to light it otherwise (datasets do)
         self.wire_colour = WIRE_COLOUR  # the wireframe's lines (datasets scale it with their exposure)
         # False: textures are sampled bilinearly within the nearest mipmap level instead of blending two levels
@@ -144,9 +164,7 @@ class Renderer:
         whole number 0-255 per render vertex), each triangle taking its last vertex's. The draw that makes the
         colour makes the mask, so a dataset needs no second pass. Only see-through batches leave the ids (and
         depth) of what is behind them. The face programs are replaced by builds with that output (the editor
-        never calls this: its shader stays as it is), and every frame is drawn as a still one: deformed once per
-        vertex by transform feedback, then drawn from the buffer — the same pixels as deforming per vertex in
-        the draw (tested), ~10 % cheaper on llvmpipe, which re-shades vertices shared across its batches."""
+        never calls this: its shader stays as it is)."""
         vertex_class = np.ascontiguousarray(vertex_class, dtype=np.float32)
         if vertex_class.shape != (self.gpu.vertex_count,):
             raise ValueError(f"{vertex_class.shape} classes for {self.gpu.vertex_count} render vertices")
@@ -154,16 +172,9 @@ class Renderer:
             upload(self._class_buffer, vertex_class)
             return
         self._class_buffer = _buffer(vertex_class)
-        # (the plain builds stay alive in the cache: a freed program id could come back for a new one and find
+        # (the plain build stays alive in the cache: a freed program id could come back for a new one and find
         # the old VAO)
-        self.face = self.programs.get("face.vert", "face.frag", {**self._sizes, "CLASS_IDS": 1})
-        self.face_u = Uniforms(self.face)
-        _bind_units(self.face, self.face_u)
-        _set_skin(self.face, self.face_u, self._skin)
-        _set_deformation(self.face, self.face_u, self._deformation)
-        self._bind_classes(self.gpu.vao_for(self.face.id), self.face)
-        if self.still is not None:  # made already (a still frame was drawn): its class build
-            self._make_still_program()
+        self._make_face_program()
 
     def _bind_classes(self, vao: int, program: Program) -> None:
         gl.glBindVertexArray(vao)
@@ -173,43 +184,31 @@ class Renderer:
         gl.glVertexAttribPointer(loc, 1, gl.GL_FLOAT, gl.GL_FALSE, 0, None)
         gl.glBindVertexArray(0)
 
-    def _make_still(self) -> None:
-        """The still-frame parts: the PRE_DEFORMED face program, the feedback program, the captured buffer."""
-        skin = self._skin is not None
-        self.feedback = self.programs.feedback(
-            "deform_tf.vert", ["tf_position", "tf_normal", *(["tf_lines"] if skin else [])],
-            {"WRINKLES": 1} if skin else None)
-        self.feedback_u = Uniforms(self.feedback)
-        _bind_units(self.feedback, self.feedback_u)
-        _set_skin(self.feedback, self.feedback_u, self._skin)
-        # deformed position + normal per render vertex (24 bytes; + the 4 skin-line weights with wrinkles, 40),
-        # read by the still program's VAO
-        self._deformed = _buffer(np.zeros((self.gpu.vertex_count, 10 if skin else 6), np.float32),
-                                 gl.GL_DYNAMIC_COPY)
-        self._make_still_program()
-
-    def _make_still_program(self) -> None:
-        defines = {**self._sizes, "PRE_DEFORMED": 1, **({"CLASS_IDS": 1} if self._class_buffer else {})}
-        self.still = self.programs.get("face.vert", "face.frag", defines)
-        self.still_u = Uniforms(self.still)
-        _bind_units(self.still, self.still_u)
-        _set_skin(self.still, self.still_u, self._skin)
-        self._still_vao = self.gpu.vao_for(self.still.id)
-        gl.glBindVertexArray(self._still_vao)
-        gl.glBindBuffer(gl.GL_ARRAY_BUFFER, self._deformed)
-        skin = self._skin is not None
-        stride = 40 if skin else 24
-        for name, offset, size in ((b"a_position", 0, 3), (b"a_normal", 12, 3), (b"a_lines", 24, 4)):
-            loc = gl.glGetAttribLocation(self.still.id, name)
+    def _make_face_program(self) -> None:
+        """The face.* build for this renderer (with class ids once write_classes was called) and its vertex
+        array: the deformed buffers' positions, normals (and skin lines), the mesh's own uvs and tangents."""
+        defines = {**self._sizes, **({"CLASS_IDS": 1} if self._class_buffer else {})}
+        self.face = self.programs.get("face.vert", "face.frag", defines)
+        self.face_u = Uniforms(self.face)
+        _bind_units(self.face, self.face_u)
+        _set_skin(self.face, self.face_u, self._skin)
+        self._face_vao = self.gpu.vao_for(self.face.id)
+        gl.glBindVertexArray(self._face_vao)
+        stride = 4 * self._stride
+        for name, buffer, offset, size, step in ((b"a_position", self._deformed, 0, 3, stride),
+                                                 (b"a_lines", self._deformed, 12, 4, stride),
+                                                 (b"a_normal", self._deformed_normals, 0, 3, 12)):
+            loc = gl.glGetAttribLocation(self.face.id, name)
             if loc >= 0:
+                gl.glBindBuffer(gl.GL_ARRAY_BUFFER, buffer)
                 gl.glEnableVertexAttribArray(loc)
-                gl.glVertexAttribPointer(loc, size, gl.GL_FLOAT, gl.GL_FALSE, stride, ctypes.c_void_p(offset))
-        loc = gl.glGetAttribLocation(self.still.id, b"a_rest")
+                gl.glVertexAttribPointer(loc, size, gl.GL_FLOAT, gl.GL_FALSE, step, ctypes.c_void_p(offset))
+        loc = gl.glGetAttribLocation(self.face.id, b"a_rest")
         if loc >= 0:  # the lines stay fixed to the skin: their phase comes from the rest position
             self.gpu.bind_rest(loc)
         gl.glBindVertexArray(0)
         if self._class_buffer:
-            self._bind_classes(self._still_vao, self.still)
+            self._bind_classes(self._face_vao, self.face)
 
     def _batches(self) -> tuple[list[Batch], list[Material], list[tuple[bool, bool]]]:
         materials: list[Material] = []
@@ -242,37 +241,55 @@ class Renderer:
         """The per-frame upload: O(deformers) numbers, never vertex arrays, and only when they changed."""
         new = tuple(np.array(a, dtype=np.float32) for a in (contractions, rotations, pivots))
         old = self._deformation
-        self._moved = old is None or any(a.shape != b.shape or not np.array_equal(a, b)
-                                         for a, b in zip(new, old, strict=True))
-        if not self._moved:
-            return
-        self._deformation = new
-        _set_deformation(self.face, self.face_u, new)
+        if old is REST or any(a.shape != b.shape or not np.array_equal(a, b) for a, b in zip(new, old, strict=True)):
+            self._deformation = new
 
     def _capture(self) -> None:
-        """Deform every render vertex once into the buffer (no rasterisation), if it does not hold this face."""
+        """Deform every render vertex once into the buffers (no rasterisation) and make the deformed surface's
+        normals, if they do not hold this face already."""
         key = (self.gpu.influence_version, self._deformation)
         if self._captured[0] == key[0] and self._captured[1] is key[1]:
             return
-        if self.still is None:
-            self._make_still()
         if self.feedback.user is not self:  # another renderer's mesh constants may be in it (a shared cache)
             _set_skin(self.feedback, self.feedback_u, self._skin)
             self.feedback.user = self
         _set_deformation(self.feedback, self.feedback_u, self._deformation)
+        gl.glEnable(gl.GL_RASTERIZER_DISCARD)
         self.feedback.use()
         self.gpu.bind_influence(INFLUENCE_UNIT)
-        gl.glBindVertexArray(self.gpu.vao_for(self.feedback.id))
-        gl.glEnable(gl.GL_RASTERIZER_DISCARD)
-        gl.glBindBufferBase(gl.GL_TRANSFORM_FEEDBACK_BUFFER, 0, self._deformed)
+        self._feed(self.feedback, self._deformed)
+        self.normals.use()
+        self.normals_u.int("u_stride", self._stride)
+        self.gpu.bind_fans(FANS_UNIT)
+        gl.glActiveTexture(gl.GL_TEXTURE0 + DEFORMED_UNIT)
+        gl.glBindTexture(gl.GL_TEXTURE_BUFFER, self._deformed_texture)
+        self._feed(self.normals, self._deformed_normals)
+        self.normals.stop()
+        gl.glDisable(gl.GL_RASTERIZER_DISCARD)
+        self._captured = key
+
+    def _feed(self, program: Program, target: int) -> None:
+        """One transform-feedback pass of ``program`` (in use) over every render vertex into ``target``."""
+        gl.glBindVertexArray(self.gpu.vao_for(program.id))
+        gl.glBindBufferBase(gl.GL_TRANSFORM_FEEDBACK_BUFFER, 0, target)
         gl.glBeginTransformFeedback(gl.GL_POINTS)
         gl.glDrawArrays(gl.GL_POINTS, 0, self.gpu.vertex_count)
         gl.glEndTransformFeedback()
         gl.glBindBufferBase(gl.GL_TRANSFORM_FEEDBACK_BUFFER, 0, 0)
-        gl.glDisable(gl.GL_RASTERIZER_DISCARD)
         gl.glBindVertexArray(0)
-        self.feedback.stop()
-        self._captured = key
+
+    def deformed(self) -> tuple[np.ndarray, np.ndarray]:
+        """(positions, normals) per render vertex as the last frame drew them, read back (tests, twins)."""
+        self._capture()
+        n = self.gpu.vertex_count
+        out = []
+        for buffer, cols in ((self._deformed, self._stride), (self._deformed_normals, 3)):
+            data = np.zeros((n, cols), np.float32)
+            gl.glBindBuffer(gl.GL_COPY_READ_BUFFER, buffer)
+            gl.glGetBufferSubData(gl.GL_COPY_READ_BUFFER, 0, data.nbytes, data.ctypes.data_as(ctypes.c_void_p))
+            gl.glBindBuffer(gl.GL_COPY_READ_BUFFER, 0)
+            out.append(data)
+        return out[0], out[1]
 
     def set_overlays(self, polygons: list[np.ndarray]) -> None:
         """Zone shapes as convex polygons in mesh space (drawn as fans plus outlines)."""
@@ -308,16 +325,10 @@ class Renderer:
         # opaque draws replace what is behind them: blending them would give the same pixels at a cost
         gl.glDisable(gl.GL_BLEND)
         gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
-        # with class ids every frame is a still one (write_classes says why)
-        if (self._moved and not self._class_buffer) or self._deformation is None:
-            program, self._u, vao = self.face, self.face_u, self.gpu.vao_for(self.face.id)
-        else:  # nothing moved since the last frame: draw the captured positions
-            self._capture()
-            program, self._u, vao = self.still, self.still_u, self._still_vao
-        self._moved = False  # until set_deformation sees new values
+        self._capture()
+        program, self._u, vao = self.face, self.face_u, self._face_vao
         if program.user is not self:  # another renderer's values may be in it (a shared ProgramCache)
             _set_skin(program, self._u, self._skin)
-            _set_deformation(program, self._u, self._deformation)
             program.user = self
         program.use()
         self._u.mat4("u_view", view)
@@ -332,7 +343,6 @@ class Renderer:
                 self._u.float(name, value)
             else:
                 self._u.vec(name, value)
-        self.gpu.bind_influence(INFLUENCE_UNIT)
         gl.glBindBufferBase(gl.GL_UNIFORM_BUFFER, MATERIALS_BINDING, self._materials_ubo)
         gl.glBindVertexArray(vao)
         self._bound: dict[int, int | None] = {}
@@ -383,7 +393,7 @@ class Renderer:
             self._mesh_bound = (version, DisplacementBound(self.mesh.rest, influence) if influence is not None
                                 else None)
         bound = self._mesh_bound[1]
-        if bound is None or self._deformation is None:
+        if bound is None or self._deformation is REST:
             lo, hi = self.mesh.rest.min(axis=0), self.mesh.rest.max(axis=0)
         else:
             lo, hi = bound.boxes(self._deformation[0], self._deformation[1])
@@ -444,8 +454,8 @@ class Renderer:
         bufs = [self._overlay_vbo, self._highlight_ebo, self._materials_ubo]
         if self._class_buffer:
             bufs.append(self._class_buffer)
-        if self.still is not None:
-            bufs.append(self._deformed)
+        bufs += [self._deformed, self._deformed_normals]
+        gl.glDeleteTextures(1, ctypes.byref(gl.GLuint(self._deformed_texture)))
         if self._own_programs:
             self.programs.delete()
         for buf in bufs:

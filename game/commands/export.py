@@ -71,14 +71,16 @@ def run(args: argparse.Namespace) -> int:
             atomic_write_bytes(out, data)
             print(f"wrote {out} ({len(data) / 1e6:.1f} MB, {len(scene.spec.deformers)} zones/muscles)")
         else:
-            from engine.deform.evaluate import evaluate
+            from engine.deform.evaluate import evaluate_positions
             from engine.export.morph import scene_influence
             from engine.export.obj import write_obj
             from engine.export.scene_gltf import contractions_for
+            from engine.geometry.mesh import smooth_normals
 
             c = contractions_for(scene.spec, values or {d.name: d.value for d in scene.spec.deformers})
-            positions, normals = evaluate(scene.mesh.rest, scene.mesh.normals, scene_influence(scene), c)
-            files = write_obj(scene, positions, normals, out)
+            positions = evaluate_positions(scene.mesh.rest, scene_influence(scene), c)
+            # the posed surface's own normals, as the renderer draws them
+            files = write_obj(scene, positions, smooth_normals(positions, scene.mesh.triangles), out)
             print(f"wrote {', '.join(str(f) for f in files)}")
     except OSError as exc:
         raise UsageError(f"cannot write '{out}': {exc.strerror or exc}", "--out") from None

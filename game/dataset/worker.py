@@ -266,7 +266,7 @@ class DatasetWorker:
     def render_one(self, index: int) -> list[tuple[Path, Any, str]]:
         """Render image ``index`` and its labels; returns what to write (path, data or a function making it,
         encoding), the image last."""
-        from engine.deform.evaluate import evaluate, evaluate_positions_at
+        from engine.deform.evaluate import evaluate_positions, evaluate_positions_at
         from engine.gl.offscreen import render_into
 
         job = self.job
@@ -293,8 +293,9 @@ class DatasetWorker:
         # came from the colour draw); the normals pass needs the whole mesh
         rest = head.scene.mesh.rest
         deformed = deformed_normals = points = None
-        if head.normals is not None:
-            deformed, deformed_normals = evaluate(rest, head.scene.mesh.normals, state.influence, state.contractions)
+        if head.normals is not None:  # the deformed triangles' normals, as the colour draw's (normals_tf.vert)
+            deformed = evaluate_positions(rest, state.influence, state.contractions)
+            deformed_normals = mesh_module.smooth_normals(deformed, head.scene.mesh.triangles)
         if head.landmarks is not None:
             points = (deformed[head.landmarks] if deformed is not None else
                       evaluate_positions_at(rest, state.influence, state.contractions, head.landmarks))

@@ -203,7 +203,7 @@ SIDED: list[Spec] = [
         {"center": at("lower_lip_center", -1.07, 1.0, -0.51), "radius": 1.8, "move": [-0.039, -0.151, 0.163]},
         {"center": at("upper_lip_center", 0.18, -0.36, -1.01), "radius": 2.5, "move": [0.045, 0.054, -0.049]},
         {"center": at("upper_lip_center", -1.03, -0.13, -0.23), "radius": 1.2, "move": [-0.221, 0.037, -0.116]},
-        # the fold's shading (#14): the renderer turns normals to first order in the moves, which flattened the
+        # the fold's shading (#14), fitted when the renderer turned normals to first order, which flattened the
         # cheek's round (live joy 0.65 where the same field baked, with exact normals, read 0.84). Fitted on the
         # hand ICT rig after the 12 above: centres greedily among skin vertices within 3.5 cm of the cheek, nose
         # wing and lip corner, radius 1.2/1.8/2.5 cm, 6 picked, written as offsets from the nearest of those
