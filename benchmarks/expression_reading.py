@@ -79,16 +79,26 @@ moved by 0.01 (median), at most 0.04, so differences under 0.05 mean nothing; a 
 (ICT's neutral picks sad here, neutral at the other views). The field-by-field comparison with the artist's shapes
 is docs/fidelity.md. The classifier judges the artist's shapes too, so the row to compare with is ICT's ARKit row,
 and each head's neutral column is that head's baseline. On a bald, untextured head it recognises joy and sadness on
-the artist's shapes, and anger at about 0.5; surprise, fear and disgust, which in photographs come with wrinkles and
-a tense face, it does not recognise there, the artist's or ours. ICT's hand rig's joy read 0.65 before its smile
-pads were fitted to the artist's fold and its shading (the renderer then turned normals to first order, which
-flattened the cheek's round), 0.87 after; its one front reading had been a lucky 0.84. Since the renderer draws
-the deformed triangles' own normals (shaders/normals_tf.vert), joy reads higher on every head (ICT hand 0.87 ->
-0.93, auto 0.96 -> 0.98, default 0.72 -> 0.74, Lee Perry-Smith 0.83 -> 0.92), sadness and anger mostly so, while
-MakeHuman's surprise fell from 0.66 to 0.37 (its spread is ±0.18) and the default head's fear from 0.43 to 0.32.
+the artist's shapes, and anger (0.51 pressed-lipped, 1.00 with the upper lip raised); surprise, fear and disgust,
+which in photographs come with wrinkles and a tense face, it does not recognise there, the artist's or ours. ICT's
+hand rig's joy read 0.65 before its smile pads were fitted to the artist's fold and its shading (the renderer then
+turned normals to first order, which flattened the cheek's round), 0.87 after; its one front reading had been a
+lucky 0.84. Since the renderer draws the deformed triangles' own normals (shaders/normals_tf.vert), joy reads higher
+on every head (ICT hand 0.87 -> 0.93, auto 0.96 -> 0.98, default 0.72 -> 0.74, Lee Perry-Smith 0.83 -> 0.92),
+sadness and anger mostly so, while MakeHuman's surprise fell from 0.66 to 0.37 (its spread is ±0.18) and the default
+head's fear from 0.43 to 0.32. Anger was the pressed-lip prototype (AU4 1.4, AU7, AU5 0.2, AU9 0.3, AU10 0.3, AU23
+0.5, AU24 0.4, AU17 0.3): the artist's shapes read it 0.51 and the default head, the MakeHuman auto rig and Lee
+Perry-Smith 0.05 / 0.17 / 0.13 (neutral). Of the recipes tried on every head, EMFACS' open prototype 4+5+7+10+23+25
+with a sneer (AU9 0.8, AU10 0.8, AU23 0.6, AU25 0.4, AU16 0.3) read best with the lips still tightened (without
+AU23, 0.45 / 0.17 / 0.48 on those three; pressed lips with a stronger sneer at most 0.18 / 0.27 / 0.34): the
+artist's 1.00, ours 0.35-0.96, the MakeHuman auto rig still 0.14 (read happy: its raised upper lip reads as a
+smile). Sadness with AU4 0.6, AU17 0.5 and AU41 0.4 (from 0.5 / 0.4 / 0.25) reads higher on the default head (0.63
+-> 0.69), MakeHuman (0.45 -> 0.59) and its auto rig (0.65 -> 0.74) and a little lower on ICT (hand 0.92 -> 0.91,
+auto 0.80 -> 0.78; the artist's 0.90 -> 0.88).
+
 The Lee Perry-Smith scan has its eyes closed and its own neutral shading in the texture, which moves no muscle can
-change. The auto-rigged heads' cameras frame the
-face closer than the hand scenes' (the rig aims them at the face), so their neutral baselines differ.
+change. The auto-rigged heads' cameras frame the face closer than the hand scenes' (the rig aims them at the face),
+so their neutral baselines differ.
 
 The renders draw skin lines where the skin is compressed (docs/scene-format.md, "Wrinkles"), as `mimika render`
 does; the crow's feet are drawn at half strength (the orbital orbicularis' `wrinkles: 0.5`): at full strength they

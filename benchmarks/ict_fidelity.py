@@ -328,8 +328,9 @@ needed a new kind, and every AU lost the creases its muscles' rims drew:
 The expression table above drives ARKit with the same recipe through `arkit_weights`. `AU24` (lip pressor) is
 ICT's `mouthPress` (the lower lip pressed up into the upper one): it used to fire the orbicularis-oris pucker
 (cosine 0.59 against mouthPress) and now the mentalis with a little buccinator (0.79, ratio 0.99), which took
-anger from 0.83 to 0.88 and gives the pressed lips anger should show. `AU23` (lip tightener) has no ARKit shape
-and is compared with mouthPress as the nearest motion.
+anger from 0.83 to 0.88 and gave the pressed lips of anger's pressed-lip prototype. `AU23` (lip tightener) has no
+ARKit shape and is compared with mouthPress as the nearest motion. Anger is now EMFACS' open prototype
+(4+5+7+10+23+25, data/facs.yaml says why), which uses AU23 but no AU24.
 
 ## Lids, lashes and lips
 

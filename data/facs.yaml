@@ -148,12 +148,16 @@ action_units:
 # auto-rigged heads. Muscles clamp at 1, so AU4 1.4 raises only the procerus past AU4 1.0. Our AU25/AU26 dropped the
 # lip corners more than ARKit's jawOpen does (lips_part's soft corners now hold them, docs/fidelity.md): surprise
 # narrows the open mouth with a little AU18, and joy parts the lips with AU25 and AU10 (no AU26), which kept the
-# lower lip from sagging into a grimace.
+# lower lip from sagging into a grimace. Anger is EMFACS' 4+5+7+10+23+25 (the brows down and together, the lids
+# tightened, the upper lip raised off the teeth by tightened lips, with a sneer): the pressed-lip prototype
+# (4+5+7+17+23+24) read as anger 0.51 on the artist's shapes and 0.05-0.17 on the default, MakeHuman-auto and Lee
+# Perry-Smith heads; this one reads 1.00 on the artist's and 0.35-0.95 on ours (docs/expression-reading.md).
+# Sadness' brows and lids are a little heavier (AU4 0.6, AU41 0.4) and its chin raised more (AU17 0.5).
 expressions:
   surprise: {AU1: 1.0, AU2: 1.0, AU5: 1.0, AU26: 0.6, AU25: 0.2, AU18: 0.3}
   fear: {AU1: 1.0, AU2: 0.5, AU4: 0.3, AU5: 1.0, AU20: 1.0, AU25: 0.6, AU26: 0.15, AU15: 0.2}
-  anger: {AU4: 1.4, AU7: 1.0, AU5: 0.2, AU9: 0.3, AU10: 0.3, AU23: 0.5, AU24: 0.4, AU17: 0.3}
+  anger: {AU4: 1.4, AU7: 1.0, AU5: 0.3, AU9: 0.8, AU10: 0.8, AU23: 0.6, AU25: 0.4, AU16: 0.3}
   joy: {AU6: 1.0, AU12: 1.0, AU10: 0.25, AU25: 0.3}
-  sadness: {AU1: 1.0, AU4: 0.5, AU15: 1.0, AU17: 0.4, AU16: 0.2, AU20: 0.2, AU41: 0.25}
+  sadness: {AU1: 1.0, AU4: 0.6, AU15: 1.0, AU17: 0.5, AU16: 0.2, AU20: 0.2, AU41: 0.4}
   disgust: {AU9: 0.6, AU10: 0.5, AU10R: 0.3, AU4: 0.4, AU15: 0.4, AU16: 0.5, AU25: 0.5, AU26: 0.1}
   contempt: {AU12R: 0.6, AU14R: 1.0, AU2R: 0.2}
