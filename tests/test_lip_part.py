@@ -15,6 +15,7 @@ from engine.deform.influence import pack
 from engine.face.kinds.lip_part import lower_lip_side, surface_distances
 from engine.geometry.mesh import face_normal_sums
 from engine.scene.build import load_scene
+from tests.conftest import DEFAULT_SCENE
 
 
 def test_surface_distances_walk_the_edges():
@@ -141,3 +142,29 @@ def test_corner_on_the_mouth_is_an_error(mouth_scene, tmp_path):
     with pytest.raises(SceneError, match="'corner' must not be the 'mouth' point") as err:
         load_scene(bad)
     assert str(err.value).startswith(f"{bad}:5:")
+
+
+def test_the_generated_heads_mouth_sack_opens_with_the_jaw_and_keeps_its_roof():
+    """The bundled head's mouth object is a sack hung from the lips with teeth and a tongue inside. The sack used
+    to turn whole with the jaw (its mean angle is below the mouth plane), which opened a see-through gap between
+    its roof and the upper teeth; now it is split along itself: roof still, floor with the jaw."""
+    scene = load_scene(DEFAULT_SCENE)
+    mesh = scene.mesh
+    lips = next(b for b, d in zip(scene.bases, scene.spec.deformers, strict=True) if d.kind.name == "lip_part")
+    weight = _weights(lips, len(mesh.rest))
+    sack = mesh.positions_of(["mouth"])
+    up = mesh.frame[1]
+    height = mesh.rest[sack] @ up
+    landmarks = scene.spec.landmarks
+    roof = sack[height > np.asarray(landmarks["upper_lip_center"]) @ up]
+    floor = sack[height < np.asarray(landmarks["lower_lip_center"]) @ up]
+    assert len(roof) > 20 and len(floor) > 20
+    assert weight[roof].mean() < 0.25, "the roof stays with the skull (its sides blend into the floor)"
+    top = roof[mesh.rest[roof] @ up > np.percentile(mesh.rest[roof] @ up, 75)]
+    assert weight[top].max() < 0.05
+    assert weight[floor].mean() > 0.6, "the floor turns with the jaw (its far end, the throat, by half)"
+    right, front = mesh.frame[0], mesh.frame[2]
+    mouth = np.asarray(landmarks["mouth_center"])
+    rel = mesh.rest[floor] - mouth
+    midline = floor[(np.abs(rel @ right) < 0.5) & (rel @ front > -5.0)]  # cm: the floor under the tongue
+    assert len(midline) > 5 and weight[midline].min() > 0.85, "behind the lower lip it goes (nearly) all the way"

@@ -8,10 +8,11 @@ round a lip corner. Its weight is what the accompanying jaw's plane weight leave
 and lip_part at the same contraction move the whole lower lip with the jaw (AU26 with the lips parted), and
 lip_part alone parts the lips with the jaw still (AU25).
 
-``rigid`` objects (teeth, gums, tongue) are split the same way and turn rigidly with the lower jaw: a connected
-piece that both seeds reach (gums joined to the tongue) vertex by vertex, any other piece (a tooth) whole, when its
-mean angle below the mouth plane passes ``split``. Give the jaw no ``rigid`` objects then: a plane cannot split
-teeth whose upper incisors reach below the lower ones' tips.
+``rigid`` objects (teeth, gums, tongue, a mouth sack) are split the same way and turn rigidly with the lower jaw:
+a connected piece that reaches above the upper lip and below the lower one (gums joined to the tongue, a sack)
+vertex by vertex, any other piece (a tooth) whole, when its mean angle below the mouth plane passes ``split``.
+Give the jaw no ``rigid`` objects then: a plane cannot split teeth whose upper incisors reach below the lower
+ones' tips.
 """
 
 from __future__ import annotations
@@ -73,22 +74,46 @@ def _nearest(points: np.ndarray, point: np.ndarray) -> int:
     return int(np.argmin(np.linalg.norm(points - point, axis=1)))
 
 
+def _nearest_on(points: np.ndarray, point: np.ndarray, allowed: np.ndarray) -> int:
+    """The nearest of the ``allowed`` points (of all of them where none is)."""
+    if not allowed.any():
+        return _nearest(points, point)
+    at = np.flatnonzero(allowed)
+    return int(at[_nearest(points[at], point)])
+
+
 def rigid_weights(points: np.ndarray, triangles: np.ndarray, upper: np.ndarray, lower: np.ndarray, soft: float,
-                  below: np.ndarray, split: float) -> np.ndarray:
-    """Rigid objects: a connected piece both seeds reach gets the lower side vertex by vertex; any other piece
-    follows whole (1) when its mean angle ``below`` the mouth plane exceeds ``split`` degrees."""
+                  below: np.ndarray, split: float, up: np.ndarray) -> np.ndarray:
+    """Rigid objects, piece by connected piece. A lining that reaches above the upper lip and below the lower one
+    (``up`` is the head's up axis: a mouth sack, gums joined to the tongue) gets the lower side vertex by vertex,
+    told apart along itself from its own points nearest the lips on either side of the mouth plane; any other
+    piece (a tooth, a row of teeth, a tongue) follows whole (1) when its mean angle ``below`` the mouth plane
+    exceeds ``split`` degrees. A lining
+    turned whole opened a gap between its roof and the upper teeth; judging pieces by the points nearest the lips
+    of all objects missed a sack a tooth stood nearer to."""
     n = len(points)
-    du, dl = surface_distances(points, triangles, [_nearest(points, upper), _nearest(points, lower)], np.inf)
-    side = lower_lip_side(du, dl, soft)
     edges = np.concatenate([triangles[:, [0, 1]], triangles[:, [1, 2]]])
     import scipy.sparse as sp  # lazily, as in surface_distances
     from scipy.sparse.csgraph import connected_components
 
     graph = sp.csr_matrix((np.ones(len(edges)), (edges[:, 0], edges[:, 1])), shape=(n, n))
-    _, piece = connected_components(graph, directed=False)
-    both = np.isfinite(du) & np.isfinite(dl)
-    mean = np.bincount(piece, weights=below) / np.bincount(piece)
-    return np.where(both, side, (mean[piece] > split).astype(np.float64))
+    count, piece = connected_components(graph, directed=False)
+    mean = np.bincount(piece, weights=below, minlength=count) / np.maximum(np.bincount(piece, minlength=count), 1)
+    out = (mean[piece] > split).astype(np.float64)
+    height = points @ up
+    for k in range(count):
+        at = np.flatnonzero(piece == k)
+        if height[at].max() < upper @ up or height[at].min() > lower @ up:
+            continue
+        local = np.full(n, -1, dtype=np.int64)
+        local[at] = np.arange(len(at))
+        tris = local[triangles]
+        tris = tris[np.all(tris >= 0, axis=1)]
+        # each seed on its side of the mouth plane: the lips' inner margins of a sack may touch at rest
+        seeds = [_nearest_on(points[at], upper, below[at] <= 0.0), _nearest_on(points[at], lower, below[at] >= 0.0)]
+        du, dl = surface_distances(points[at], tris, seeds, np.inf)
+        out[at] = lower_lip_side(du, dl, soft)
+    return out
 
 
 def _build(params: dict[str, Any], ctx: BuildContext) -> Basis:
@@ -108,7 +133,7 @@ def _build(params: dict[str, Any], ctx: BuildContext) -> Basis:
         points = ctx.mesh.rest[extra]
         below = angles_about(points, pivot, axis, mouth)
         follow = rigid_weights(points, _local_triangles(ctx, extra), upper, lower, params["soft"] * half_width,
-                               below, params["split"])
+                               below, params["split"], ctx.mesh.frame[1])
         index = np.concatenate([index, extra])
         weight = np.concatenate([weight, follow])
     return rotation_basis(params, ctx, index, weight, pivot, axis, params["angle"])
