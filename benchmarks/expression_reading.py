@@ -76,11 +76,12 @@ same (chosen, not fitted). The class picked is the top class of the mean probabi
 How to read it: the ± is how far one view and crop can land from the mean (median 0.07, up to 0.20), not how well
 the mean is known. The mean is steady: read over other views (yaws -3°, -1°, +1°, +3°, the same crops), the cells
 moved by 0.01 (median), at most 0.04, so differences under 0.05 mean nothing; a class picked by a near tie can flip
-(ICT's neutral picks sad here, neutral at the other views). The field-by-field comparison with the artist's shapes
+(ICT's neutral picked sad without shadows). The field-by-field comparison with the artist's shapes
 is docs/fidelity.md. The classifier judges the artist's shapes too, so the row to compare with is ICT's ARKit row,
-and each head's neutral column is that head's baseline. On a bald, untextured head it recognises joy and sadness on
-the artist's shapes, and anger (0.51 pressed-lipped, 1.00 with the upper lip raised); surprise, fear and disgust,
-which in photographs come with wrinkles and a tense face, it does not recognise there, the artist's or ours. ICT's
+and each head's neutral column is that head's baseline. On a bald, untextured head it recognises joy, sadness, anger
+(0.51 pressed-lipped, 1.00 with the upper lip raised) and, since the key light casts shadows, surprise on the
+artist's shapes; fear and disgust, which in photographs come with wrinkles and a tense face, it does not recognise
+there, the artist's or ours. ICT's
 hand rig's joy read 0.65 before its smile pads were fitted to the artist's fold and its shading (the renderer then
 turned normals to first order, which flattened the cheek's round), 0.87 after; its one front reading had been a
 lucky 0.84. Since the renderer draws the deformed triangles' own normals (shaders/normals_tf.vert), joy reads higher
@@ -95,6 +96,13 @@ artist's 1.00, ours 0.35-0.96, the MakeHuman auto rig still 0.14 (read happy: it
 smile). Sadness with AU4 0.6, AU17 0.5 and AU41 0.4 (from 0.5 / 0.4 / 0.25) reads higher on the default head (0.63
 -> 0.69), MakeHuman (0.45 -> 0.59) and its auto rig (0.65 -> 0.74) and a little lower on ICT (hand 0.92 -> 0.91,
 auto 0.80 -> 0.78; the artist's 0.90 -> 0.88).
+
+The key light casts shadows since (engine/gl/shadow.py: the nose's, the brows' into the eye sockets, the lips'
+into an open mouth). Surprise, which read on no bald head without them (the artist's 0.07, ours 0.03-0.05 on ICT),
+reads 0.72 on the artist's shapes and 0.59 / 0.54 on ICT's hand and auto rigs, 0.84 on both MakeHuman rigs (0.37,
+0.29 before), 0.52 on the default head, 0.33 on Lee Perry-Smith (0.03); ICT's neutral face reads neutral (0.63;
+sad before), the default head's anger 0.35 -> 0.67 and sadness 0.69 -> 0.79, joy 0.74 -> 0.80. Sadness lost on
+ICT (the artist's 0.88 -> 0.75, hand rig 0.91 -> 0.79) and anger a little (hand rig 0.90 -> 0.85).
 
 The Lee Perry-Smith scan has its eyes closed and its own neutral shading in the texture, which moves no muscle can
 change. The auto-rigged heads' cameras frame the face closer than the hand scenes' (the rig aims them at the face),

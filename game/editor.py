@@ -46,7 +46,7 @@ def run_editor(scene: Scene, width: int, height: int, screenshot_dir: Path, fram
         editor.plugin_keys.update({k: f"{v} (speech)" for k, v in player.keys.items()})
         editor.animating = True  # redraw every frame: the face moves on the sound's clock
     if view is not None:
-        view.apply(camera())
+        view.apply(camera(), editor.app.get(RenderSettings))
     return editor.run()
 
 

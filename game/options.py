@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from engine.core.errors import UsageError, did_you_mean
+from engine.ecs.components import RenderSettings
 from engine.geometry.camera import OrbitCamera
 from engine.scene.build import Scene, load_scene
 
@@ -115,6 +116,7 @@ def add_view_options(parser: argparse.ArgumentParser) -> None:
                                            "is its camera.distance)")
     parser.add_argument("--no-wrinkles", action="store_true",
                         help="shade no skin lines where the skin is compressed (the scene's 'wrinkles')")
+    parser.add_argument("--no-shadows", action="store_true", help="the key light casts no shadows")
 
 
 @dataclass
@@ -123,9 +125,11 @@ class View:
     pitch: float | None = None
     target: np.ndarray | None = None
     distance: float | None = None
+    shadows: bool = True
 
-    def apply(self, camera: OrbitCamera) -> None:
-        """Set the orbit camera, and make it the view Home returns to."""
+    def apply(self, camera: OrbitCamera, settings: RenderSettings) -> None:
+        """Set the orbit camera, and make it the view Home returns to; and whether the key casts shadows."""
+        settings.shadows = self.shadows
         for key in ("yaw", "pitch", "distance"):
             if getattr(self, key) is not None:
                 setattr(camera, key, getattr(self, key))
@@ -144,6 +148,7 @@ def parse_view(args: argparse.Namespace, scene: Scene) -> View:
         yaw=parse_number(args.yaw, "--yaw", -3600, 3600) if args.yaw is not None else None,
         pitch=parse_number(args.pitch, "--pitch", -89, 89) if args.pitch is not None else None,
         distance=parse_number(args.distance, "--distance", 0.05, 20) if args.distance is not None else None,
+        shadows=not getattr(args, "no_shadows", False),
     )
     if args.target is not None:
         text = args.target.strip()

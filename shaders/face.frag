@@ -40,6 +40,26 @@ uniform float u_fill_intensity;
 uniform vec3 u_rim_dir;
 uniform vec3 u_rim_colour;     // colour x intensity
 uniform vec3 u_ambient;
+#ifdef SHADOWS
+// The key light's shadow map (engine/gl/shadow.py): depth compared in the lookup, bilinear, four lookups a texel
+// apart, so a shadow's edge is soft over about three texels as light scattering in skin makes it. Builds without
+// SHADOWS (--no-shadows, datasets by default) have neither the lookups nor their cost.
+in vec3 v_shadow;
+uniform sampler2DShadow u_shadow_map;
+uniform float u_shadow_bias;
+uniform float u_shadow_texel;
+
+float key_light() {
+    vec3 at = vec3(v_shadow.xy, v_shadow.z - u_shadow_bias);
+    float d = u_shadow_texel;
+    return 0.25 * (texture(u_shadow_map, at + vec3(-d, -d, 0.0)) + texture(u_shadow_map, at + vec3(d, -d, 0.0))
+                   + texture(u_shadow_map, at + vec3(-d, d, 0.0)) + texture(u_shadow_map, at + vec3(d, d, 0.0)));
+}
+#else
+float key_light() {
+    return 1.0;
+}
+#endif
 
 #ifdef WRINKLES
 // Skin lines where the skin is compressed (docs/scene-format.md "wrinkles"): grooves across the most compressive
@@ -112,8 +132,9 @@ void main() {
     float rim = pow(1.0 - max(dot(n, v), 0.0), 3.0) * max(dot(n, u_rim_dir) + 0.5, 0.0);
     // (the products of the lights' uniforms are grouped as the compiler grouped the constants they replace, so
     // the editor's rig gives the same pixels to the bit)
-    vec3 colour = base * (u_ambient + u_key_intensity * (mix(key, wrap, 0.5) * u_key_colour)
+    float shadow = key_light();
+    vec3 colour = base * (u_ambient + u_key_intensity * (mix(key, wrap, 0.5) * shadow * u_key_colour)
                           + fill * (u_fill_intensity * u_fill_colour))
-                + mat.specular_shininess.rgb * spec * u_key_specular + u_rim_colour * rim;
+                + mat.specular_shininess.rgb * (spec * shadow) * u_key_specular + u_rim_colour * rim;
     frag_colour = vec4(pow(colour, vec3(1.0 / 1.1)), alpha);
 }

@@ -10,6 +10,11 @@ in vec4 a_tangent;
 
 uniform mat4 u_view;
 uniform mat4 u_projection;
+#ifdef SHADOWS
+uniform mat4 u_shadow;  // mesh coordinates -> the key light's shadow map (engine/geometry/shadow.py light_matrix)
+uniform float u_shadow_offset;  // looked up this far out along the normal (mesh units): no self-shadowing acne
+out vec3 v_shadow;  // where the point falls in the shadow map, and its depth there
+#endif
 #ifdef WRINKLES
 uniform float u_pixels;  // pixels per scene unit at view distance 1 (engine/gl/renderer.py, per draw)
 #endif
@@ -39,6 +44,9 @@ void main() {
     v_lines = a_lines;
 #endif
     vec4 view = u_view * vec4(p, 1.0);
+#ifdef SHADOWS
+    v_shadow = (u_shadow * vec4(p + u_shadow_offset * n, 1.0)).xyz;
+#endif
     v_view_pos = view.xyz;
 #ifdef WRINKLES
     // lines closer than ~2.5 pixels would alias: they fade out from 4 (the spacing seen face-on)

@@ -52,9 +52,16 @@ def screen_box(app, scene, zone: str, margin: int) -> tuple[slice, slice]:
 
 @pytest.mark.parametrize(("zone", "value"), [("brow_R", 0.5), ("brow_L", -0.5), ("lip_corner_L", 0.3)])
 def test_image_changes_only_around_the_moving_zone(app_and_renderer, zone, value):
+    from engine.ecs.components import RenderSettings
+
     app, scene = app_and_renderer
-    neutral = render(app)
-    moved = render(app, **{zone: value})
+    settings = app.get(RenderSettings)
+    settings.shadows = False  # what the zone moves, not where its shadow falls (the lip's reaches the neck)
+    try:
+        neutral = render(app)
+        moved = render(app, **{zone: value})
+    finally:
+        settings.shadows = True
     diff = np.abs(moved - neutral).max(axis=2)
     rows, cols = screen_box(app, scene, zone, margin=6)
     inside = diff[rows, cols]

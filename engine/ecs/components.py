@@ -115,6 +115,7 @@ class RenderSettings:
     show_selection: bool = False  # draw the vertices selected by ``highlight``
     highlight: str | None = None  # the zone/muscle being edited (last key used, or last reloaded)
     background: tuple[float, float, float] = (0.16, 0.17, 0.19)
+    shadows: bool = True  # the key light casts shadows (engine/gl/shadow.py)
 
 
 @dataclass

@@ -14,13 +14,18 @@ from engine.deform.influence import MAX_DEFORMERS, MAX_ROTATIONS
 from engine.deform.strain import FAMILIES, Wrinkles, skin_origin
 from engine.geometry.mesh import MeshData
 from engine.geometry.objfile import Material
+from engine.geometry.shadow import casters
 from engine.gl.framebuffer import screen_rect
 from engine.gl.lights import DEFAULT_LIGHTS, LightRig
 from engine.gl.meshgpu import GpuMesh, _buffer, _gen, upload
 from engine.gl.program import Program, ProgramCache, Uniforms
+from engine.gl.shadow import BIAS, ShadowMap, shadow_size
 
-INFLUENCE_UNIT, DIFFUSE_UNIT, NORMAL_UNIT, FANS_UNIT, DEFORMED_UNIT = 0, 1, 2, 3, 4
+INFLUENCE_UNIT, DIFFUSE_UNIT, NORMAL_UNIT, FANS_UNIT, DEFORMED_UNIT, SHADOW_UNIT = 0, 1, 2, 3, 4, 5
 WIRE_COLOUR = (0.1, 0.12, 0.14, 1.0)
+# the shadow casters' grid cell, in head sizes (engine/geometry/shadow.py casters): 2.7 mm on a 40 cm head, 0.39 of
+# the default head's 68k triangles, shadows as drawn with all of them to a few pixels
+CASTER_CELL = 1.0 / 150.0
 MATERIALS_BINDING = 3  # uniform buffer binding point of the material table (0 is pyglet's WindowBlock: the 2D HUD)
 ZONE_COLOURS = [(0.95, 0.35, 0.25), (0.25, 0.75, 0.95), (0.35, 0.9, 0.35), (0.95, 0.8, 0.2), (0.8, 0.4, 0.95),
                 (0.95, 0.55, 0.75), (0.5, 0.95, 0.85), (0.9, 0.9, 0.9)]
@@ -57,6 +62,7 @@ def _bind_units(program: Program, u: Uniforms) -> None:
     u.int("u_influence", INFLUENCE_UNIT)
     u.int("u_diffuse_map", DIFFUSE_UNIT)
     u.int("u_normal_map", NORMAL_UNIT)
+    u.int("u_shadow_map", SHADOW_UNIT)
     program.stop()
 
 
@@ -137,7 +143,20 @@ class Renderer:
         gl.glBufferData(gl.GL_UNIFORM_BUFFER, table.nbytes, table.ctypes.data, gl.GL_STATIC_DRAW)
         gl.glBindBuffer(gl.GL_UNIFORM_BUFFER, 0)
         self._class_buffer = 0  # with write_classes: the per-vertex class ids of the CLASS_IDS build
+        self.cast_shadows = True  # False: the face build without the shadow lookups, and no shadow pass
         self._make_face_program()
+        # the key light's shadows: the opaque parts' depth from the light, drawn when the face, the camera or
+        # the key changed (engine/gl/shadow.py), over a box that holds the face however its muscles move it
+        self.shadows = ShadowMap()
+        self._shadow_program = self.programs.get("shadow.vert", "shadow.frag")
+        self._shadow_vao = self.gpu.vao_for(self._shadow_program.id)
+        self._bind_deformed(self._shadow_vao, self._shadow_program)
+        self._casters: np.ndarray | None = None  # made on the first shadow drawn (datasets may draw none)
+        self._casters_ebo = 0
+        drawn = mesh.rest[np.unique(mesh.triangles)] if len(mesh.triangles) else mesh.rest[:1]
+        margin = 0.1 * mesh.size
+        self._shadow_box = (drawn.min(axis=0) - margin, drawn.max(axis=0) + margin)
+        self._shadow_key: tuple | None = None
         self.overlay = self.programs.get("overlay.vert", "overlay.frag")
         self.overlay_u = Uniforms(self.overlay)
         self._deformation: tuple[np.ndarray, ...] = REST  # the last set_deformation's arrays
@@ -187,28 +206,34 @@ class Renderer:
     def _make_face_program(self) -> None:
         """The face.* build for this renderer (with class ids once write_classes was called) and its vertex
         array: the deformed buffers' positions, normals (and skin lines), the mesh's own uvs and tangents."""
-        defines = {**self._sizes, **({"CLASS_IDS": 1} if self._class_buffer else {})}
+        defines = {**self._sizes, **({"CLASS_IDS": 1} if self._class_buffer else {}),
+                   **({"SHADOWS": 1} if self.cast_shadows else {})}
+        self._face_shadows = self.cast_shadows
         self.face = self.programs.get("face.vert", "face.frag", defines)
         self.face_u = Uniforms(self.face)
         _bind_units(self.face, self.face_u)
         _set_skin(self.face, self.face_u, self._skin)
         self._face_vao = self.gpu.vao_for(self.face.id)
-        gl.glBindVertexArray(self._face_vao)
+        self._bind_deformed(self._face_vao, self.face)
+        if self._class_buffer:
+            self._bind_classes(self._face_vao, self.face)
+
+    def _bind_deformed(self, vao: int, program: Program) -> None:
+        """Point ``program``'s position, normal and skin-line inputs in ``vao`` at the deformed buffers."""
+        gl.glBindVertexArray(vao)
         stride = 4 * self._stride
         for name, buffer, offset, size, step in ((b"a_position", self._deformed, 0, 3, stride),
                                                  (b"a_lines", self._deformed, 12, 4, stride),
                                                  (b"a_normal", self._deformed_normals, 0, 3, 12)):
-            loc = gl.glGetAttribLocation(self.face.id, name)
+            loc = gl.glGetAttribLocation(program.id, name)
             if loc >= 0:
                 gl.glBindBuffer(gl.GL_ARRAY_BUFFER, buffer)
                 gl.glEnableVertexAttribArray(loc)
                 gl.glVertexAttribPointer(loc, size, gl.GL_FLOAT, gl.GL_FALSE, step, ctypes.c_void_p(offset))
-        loc = gl.glGetAttribLocation(self.face.id, b"a_rest")
+        loc = gl.glGetAttribLocation(program.id, b"a_rest")
         if loc >= 0:  # the lines stay fixed to the skin: their phase comes from the rest position
             self.gpu.bind_rest(loc)
         gl.glBindVertexArray(0)
-        if self._class_buffer:
-            self._bind_classes(self._face_vao, self.face)
 
     def _batches(self) -> tuple[list[Batch], list[Material], list[tuple[bool, bool]]]:
         materials: list[Material] = []
@@ -278,6 +303,52 @@ class Renderer:
         gl.glBindBufferBase(gl.GL_TRANSFORM_FEEDBACK_BUFFER, 0, 0)
         gl.glBindVertexArray(0)
 
+    def key_direction(self, view: np.ndarray) -> np.ndarray:
+        """The key light's direction (toward the light) in mesh coordinates for this view."""
+        d = np.asarray(view, dtype=np.float64)[:3, :3].T @ np.asarray(self.lights.uniforms()["u_key_dir"])
+        return d / np.linalg.norm(d)
+
+    @property
+    def shadow_offset(self) -> float:
+        """Two of the map's texels in mesh units (its side is the box's diagonal): how far out along the normal
+        face.vert looks a point up."""
+        return 2.0 * float(np.linalg.norm(self._shadow_box[1] - self._shadow_box[0])) / max(self.shadows.size, 1)
+
+    @property
+    def shadow_casters(self) -> np.ndarray:
+        """(T, 3) render-vertex triangles the shadow map is drawn with: the opaque parts', clustered
+        (engine/geometry/shadow.py casters), uploaded to the shadow pass's index buffer on first use."""
+        if self._casters is None:
+            mesh = self.mesh
+            opaque = [mesh.indices[b.first:b.first + b.count] for b in self.batches
+                      if not (b.blend_textured or b.blend_flat)]
+            self._casters = casters(mesh.rest[mesh.vertex_pos], np.concatenate(opaque) if opaque else
+                                    np.zeros(0, np.uint32), CASTER_CELL * mesh.size)
+            self._casters_ebo = _buffer(np.ascontiguousarray(self._casters, dtype=np.uint32).ravel())
+            gl.glBindVertexArray(self._shadow_vao)
+            gl.glBindBuffer(gl.GL_ELEMENT_ARRAY_BUFFER, self._casters_ebo)
+            gl.glBindVertexArray(0)
+        return self._casters
+
+    def _draw_shadows(self, view: np.ndarray) -> None:
+        """The shadow map for this frame's face and key light, at the bound viewport's size, unless it holds
+        them already."""
+        viewport = (gl.GLint * 4)()
+        gl.glGetIntegerv(gl.GL_VIEWPORT, viewport)
+        size = shadow_size(viewport[2], viewport[3])
+        if size != self.shadows.size:
+            self.shadows.resize(size)
+            self._shadow_key = None
+        direction = self.key_direction(view)
+        key = (self._captured, tuple(np.round(direction, 6)))
+        if self._shadow_key is not None and self._shadow_key[0] is key[0] and self._shadow_key[1] == key[1]:
+            return
+        groups = [(0, self.shadow_casters.size)] if self.shadow_casters.size else []
+        gl.glDepthMask(gl.GL_TRUE)
+        self.shadows.draw(self._shadow_program, self._shadow_vao, direction, *self._shadow_box, groups,
+                          cull=not self.double_sided)
+        self._shadow_key = key
+
     def deformed(self) -> tuple[np.ndarray, np.ndarray]:
         """(positions, normals) per render vertex as the last frame drew them, read back (tests, twins)."""
         self._capture()
@@ -311,6 +382,12 @@ class Renderer:
     def draw(self, view: np.ndarray, projection: np.ndarray, mode: str, show_zones: bool,
              background: tuple[float, float, float], show_selection: bool = False) -> None:
         self._last_view = (view, projection, show_zones)
+        # the passes before the draw set their own state: the draw's is set after them
+        self._capture()
+        if self.cast_shadows != self._face_shadows:  # --no-shadows or a dataset: the build without lookups
+            self._make_face_program()
+        if self.cast_shadows:
+            self._draw_shadows(view)
         gl.glClearColor(*background, 1.0)
         gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
         if self._class_buffer:  # glClear leaves an integer attachment undefined: class 0 (nothing drawn)
@@ -325,7 +402,6 @@ class Renderer:
         # opaque draws replace what is behind them: blending them would give the same pixels at a cost
         gl.glDisable(gl.GL_BLEND)
         gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
-        self._capture()
         program, self._u, vao = self.face, self.face_u, self._face_vao
         if program.user is not self:  # another renderer's values may be in it (a shared ProgramCache)
             _set_skin(program, self._u, self._skin)
@@ -333,6 +409,13 @@ class Renderer:
         program.use()
         self._u.mat4("u_view", view)
         self._u.mat4("u_projection", projection)
+        if self.cast_shadows:
+            self._u.mat4("u_shadow", self.shadows.matrix)
+            self._u.float("u_shadow_bias", BIAS)
+            self._u.float("u_shadow_texel", 0.75 / self.shadows.size)
+            self._u.float("u_shadow_offset", self.shadow_offset)
+            gl.glActiveTexture(gl.GL_TEXTURE0 + SHADOW_UNIT)
+            gl.glBindTexture(gl.GL_TEXTURE_2D, self.shadows.texture)
         if self._skin is not None:  # the skin lines' view-dependent uniforms (shaders/face.*)
             viewport = (gl.GLint * 4)()
             gl.glGetIntegerv(gl.GL_VIEWPORT, viewport)
@@ -454,7 +537,8 @@ class Renderer:
         bufs = [self._overlay_vbo, self._highlight_ebo, self._materials_ubo]
         if self._class_buffer:
             bufs.append(self._class_buffer)
-        bufs += [self._deformed, self._deformed_normals]
+        bufs += [self._deformed, self._deformed_normals, *([self._casters_ebo] if self._casters_ebo else [])]
+        self.shadows.delete()
         gl.glDeleteTextures(1, ctypes.byref(gl.GLuint(self._deformed_texture)))
         if self._own_programs:
             self.programs.delete()

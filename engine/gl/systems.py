@@ -83,6 +83,7 @@ class RenderSystem(System):
         vp = app.get(Viewport)
         settings = app.get(RenderSettings)
         cam = camera()
+        self.renderer.cast_shadows = settings.shadows
         self.renderer.draw(cam.view(), cam.projection(vp.width / max(vp.height, 1)), settings.mode,
                            settings.show_zones, settings.background, settings.show_selection)
 

@@ -83,8 +83,8 @@ def run(args: argparse.Namespace) -> int:
                 raise UsageError(f"{value:g} is outside the range [{spec.range[0]:g}, {spec.range[1]:g}] of "
                                  f"'{name}'", "--set")
             set_contraction(name, value, "--set")
-        view.apply(camera())
         settings = app.get(RenderSettings)
+        view.apply(camera(), settings)
         settings.mode = args.mode
         settings.show_zones = args.zones
         if clip or args.turntable:

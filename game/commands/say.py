@@ -125,7 +125,7 @@ def run(args: argparse.Namespace) -> int:
         from game.animate import Shot, animation_frames, write_pattern
         from game.speech.audio import write_wav
 
-        view.apply(camera())
+        view.apply(camera(), app.get(RenderSettings))
         app.get(RenderSettings).mode = args.mode
         frames = animation_frames(app, Shot(timeline, fps, False), (width, height), args.samples)
         try:
