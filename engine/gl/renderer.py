@@ -149,6 +149,7 @@ class Renderer:
         # the key changed (engine/gl/shadow.py), over a box that holds the face however its muscles move it
         self.shadows = ShadowMap()
         self._shadow_program = self.programs.get("shadow.vert", "shadow.frag")
+        self._shadow_u = Uniforms(self._shadow_program)
         self._shadow_vao = self.gpu.vao_for(self._shadow_program.id)
         self._bind_deformed(self._shadow_vao, self._shadow_program)
         self._casters: np.ndarray | None = None  # made on the first shadow drawn (datasets may draw none)
@@ -330,11 +331,9 @@ class Renderer:
             gl.glBindVertexArray(0)
         return self._casters
 
-    def _draw_shadows(self, view: np.ndarray) -> None:
-        """The shadow map for this frame's face and key light, at the bound viewport's size, unless it holds
+    def _draw_shadows(self, view: np.ndarray, viewport: tuple[int, int, int, int]) -> None:
+        """The shadow map for this frame's face and key light, at the bound ``viewport``'s size, unless it holds
         them already."""
-        viewport = (gl.GLint * 4)()
-        gl.glGetIntegerv(gl.GL_VIEWPORT, viewport)
         size = shadow_size(viewport[2], viewport[3])
         if size != self.shadows.size:
             self.shadows.resize(size)
@@ -345,8 +344,8 @@ class Renderer:
             return
         groups = [(0, self.shadow_casters.size)] if self.shadow_casters.size else []
         gl.glDepthMask(gl.GL_TRUE)
-        self.shadows.draw(self._shadow_program, self._shadow_vao, direction, *self._shadow_box, groups,
-                          cull=not self.double_sided)
+        self.shadows.draw(self._shadow_program, self._shadow_u, self._shadow_vao, direction, *self._shadow_box,
+                          groups, cull=not self.double_sided, viewport=viewport)
         self._shadow_key = key
 
     def deformed(self) -> tuple[np.ndarray, np.ndarray]:
@@ -382,12 +381,15 @@ class Renderer:
     def draw(self, view: np.ndarray, projection: np.ndarray, mode: str, show_zones: bool,
              background: tuple[float, float, float], show_selection: bool = False) -> None:
         self._last_view = (view, projection, show_zones)
+        bound = (gl.GLint * 4)()
+        gl.glGetIntegerv(gl.GL_VIEWPORT, bound)
+        viewport = (bound[0], bound[1], bound[2], bound[3])
         # the passes before the draw set their own state: the draw's is set after them
         self._capture()
         if self.cast_shadows != self._face_shadows:  # --no-shadows or a dataset: the build without lookups
             self._make_face_program()
         if self.cast_shadows:
-            self._draw_shadows(view)
+            self._draw_shadows(view, viewport)
         gl.glClearColor(*background, 1.0)
         gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
         if self._class_buffer:  # glClear leaves an integer attachment undefined: class 0 (nothing drawn)
@@ -417,8 +419,6 @@ class Renderer:
             gl.glActiveTexture(gl.GL_TEXTURE0 + SHADOW_UNIT)
             gl.glBindTexture(gl.GL_TEXTURE_2D, self.shadows.texture)
         if self._skin is not None:  # the skin lines' view-dependent uniforms (shaders/face.*)
-            viewport = (gl.GLint * 4)()
-            gl.glGetIntegerv(gl.GL_VIEWPORT, viewport)
             self._u.float("u_pixels", 0.5 * float(projection[1, 1]) * viewport[3])
             self._u.vec3s("u_skin_view", self._skin["u_skin_families"] @ np.asarray(view)[:3, :3].T)
         for name, value in self.lights.uniforms().items():  # a dozen numbers: cheaper than tracking changes

@@ -10,7 +10,7 @@ from pyglet import gl
 
 from engine.geometry.shadow import FACTOR, UNITS, light_matrix
 from engine.gl.meshgpu import _gen
-from engine.gl.program import Program
+from engine.gl.program import Program, Uniforms
 
 SIZES = (256, 1024)  # texels a side, about as many as the frame has pixels across, within these (shadow_size)
 # window-depth units subtracted in the lookup: about 1 % of the head's depth over a texel-wide slope, enough to
@@ -60,15 +60,14 @@ class ShadowMap:
         if status != gl.GL_FRAMEBUFFER_COMPLETE:
             raise RuntimeError(f"shadow framebuffer incomplete (status 0x{status:x})")
 
-    def draw(self, program: Program, vao: int, direction: np.ndarray, lo: np.ndarray, hi: np.ndarray,
-             groups: list[tuple[int, int]], cull: bool) -> None:
+    def draw(self, program: Program, u: Uniforms, vao: int, direction: np.ndarray, lo: np.ndarray, hi: np.ndarray,
+             groups: list[tuple[int, int]], cull: bool, viewport: tuple[int, int, int, int]) -> None:
         """Depth of ``groups`` (first, count of the bound index buffer's entries) drawn by ``program`` with
         ``vao``, seen from the light toward -``direction`` (mesh coordinates), into the map, with ``cull`` the
-        triangles wound away from the light left out; the bound framebuffer and viewport are kept."""
+        triangles wound away from the light left out; the bound framebuffer is kept and ``viewport`` (the bound
+        one) set again."""
         previous = gl.GLint()
         gl.glGetIntegerv(gl.GL_DRAW_FRAMEBUFFER_BINDING, ctypes.byref(previous))
-        viewport = (gl.GLint * 4)()
-        gl.glGetIntegerv(gl.GL_VIEWPORT, viewport)
         self.matrix = light_matrix(direction, lo, hi)
         gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, self.fbo)
         gl.glViewport(0, 0, self.size, self.size)
@@ -83,9 +82,7 @@ class ShadowMap:
         gl.glEnable(gl.GL_POLYGON_OFFSET_FILL)  # slopes to the light a little deeper: no acne
         gl.glPolygonOffset(FACTOR, UNITS)
         program.use()
-        loc = gl.glGetUniformLocation(program.id, b"u_light")
-        m = np.ascontiguousarray((TO_NDC @ self.matrix).T, dtype=np.float32)  # column-major for GL
-        gl.glUniformMatrix4fv(loc, 1, gl.GL_FALSE, m.ctypes.data_as(ctypes.POINTER(gl.GLfloat)))
+        u.mat4("u_light", TO_NDC @ self.matrix)
         gl.glBindVertexArray(vao)
         for first, count in groups:
             gl.glDrawElements(gl.GL_TRIANGLES, count, gl.GL_UNSIGNED_INT, ctypes.c_void_p(first * 4))

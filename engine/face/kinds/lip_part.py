@@ -62,11 +62,12 @@ def lip_weights(points: np.ndarray, triangles: np.ndarray, upper: int, lower: in
     return near * np.clip(side - jaw, 0.0, 1.0)
 
 
-def _local_triangles(ctx: BuildContext, index: np.ndarray) -> np.ndarray:
-    """The drawn triangles whose corners are all in ``index``, renumbered to positions in it."""
-    local = np.full(len(ctx.mesh.rest), -1, dtype=np.int64)
+def _local_triangles(triangles: np.ndarray, index: np.ndarray, size: int) -> np.ndarray:
+    """The ``triangles`` (over ``size`` points) whose corners are all in ``index``, renumbered to positions in
+    it."""
+    local = np.full(size, -1, dtype=np.int64)
     local[index] = np.arange(len(index))
-    tris = local[ctx.mesh.triangles]
+    tris = local[triangles]
     return tris[np.all(tris >= 0, axis=1)]
 
 
@@ -88,9 +89,8 @@ def rigid_weights(points: np.ndarray, triangles: np.ndarray, upper: np.ndarray, 
     (``up`` is the head's up axis: a mouth sack, gums joined to the tongue) gets the lower side vertex by vertex,
     told apart along itself from its own points nearest the lips on either side of the mouth plane; any other
     piece (a tooth, a row of teeth, a tongue) follows whole (1) when its mean angle ``below`` the mouth plane
-    exceeds ``split`` degrees. A lining
-    turned whole opened a gap between its roof and the upper teeth; judging pieces by the points nearest the lips
-    of all objects missed a sack a tooth stood nearer to."""
+    exceeds ``split`` degrees. A lining turned whole opened a gap between its roof and the upper teeth; judging
+    pieces by the points nearest the lips of all objects missed a sack a tooth stood nearer to."""
     n = len(points)
     edges = np.concatenate([triangles[:, [0, 1]], triangles[:, [1, 2]]])
     import scipy.sparse as sp  # lazily, as in surface_distances
@@ -105,10 +105,7 @@ def rigid_weights(points: np.ndarray, triangles: np.ndarray, upper: np.ndarray, 
         at = np.flatnonzero(piece == k)
         if height[at].max() < upper @ up or height[at].min() > lower @ up:
             continue
-        local = np.full(n, -1, dtype=np.int64)
-        local[at] = np.arange(len(at))
-        tris = local[triangles]
-        tris = tris[np.all(tris >= 0, axis=1)]
+        tris = _local_triangles(triangles, at, n)
         # each seed on its side of the mouth plane: the lips' inner margins of a sack may touch at rest
         seeds = [_nearest_on(points[at], upper, below[at] <= 0.0), _nearest_on(points[at], lower, below[at] >= 0.0)]
         du, dl = surface_distances(points[at], tris, seeds, np.inf)
@@ -126,14 +123,15 @@ def _build(params: dict[str, Any], ctx: BuildContext) -> Basis:
         raise ctx.fail("'corner' must not be the 'mouth' point", params["__lines__"].get("corner", params["__line__"]))
     rest = ctx.mesh.rest[index]
     jaw = jaw_weights(rest, pivot, axis, mouth, params["blend"], params["fade"])
-    weight = lip_weights(rest, _local_triangles(ctx, index), _nearest(rest, upper), _nearest(rest, lower), mouth,
-                         half_width, params["soft"], params["reach"], jaw)
+    mesh = ctx.mesh
+    weight = lip_weights(rest, _local_triangles(mesh.triangles, index, len(mesh.rest)), _nearest(rest, upper),
+                         _nearest(rest, lower), mouth, half_width, params["soft"], params["reach"], jaw)
     extra = rigid_positions(params, ctx, index)
     if len(extra):
         points = ctx.mesh.rest[extra]
         below = angles_about(points, pivot, axis, mouth)
-        follow = rigid_weights(points, _local_triangles(ctx, extra), upper, lower, params["soft"] * half_width,
-                               below, params["split"], ctx.mesh.frame[1])
+        follow = rigid_weights(points, _local_triangles(mesh.triangles, extra, len(mesh.rest)), upper, lower,
+                               params["soft"] * half_width, below, params["split"], mesh.frame[1])
         index = np.concatenate([index, extra])
         weight = np.concatenate([weight, follow])
     return rotation_basis(params, ctx, index, weight, pivot, axis, params["angle"])
