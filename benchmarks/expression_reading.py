@@ -104,6 +104,12 @@ reads 0.72 on the artist's shapes and 0.59 / 0.54 on ICT's hand and auto rigs, 0
 sad before), the default head's anger 0.35 -> 0.67 and sadness 0.69 -> 0.79, joy 0.74 -> 0.80. Sadness lost on
 ICT (the artist's 0.88 -> 0.75, hand rig 0.91 -> 0.79) and anger a little (hand rig 0.90 -> 0.85).
 
+The rig then calibrated each muscle where a face is read (game/rig/calibrate.py: the brows, lids, lips, nostrils,
+cheeks and chin move per eye distance as on ICT-FaceKit's hand scene; it had matched each muscle's reach): anger
+on the MakeHuman auto rig 0.09 -> 0.23 (still read happy), on Lee Perry-Smith 0.40 -> 0.56, on the default head 0.67
+-> 0.71 and the ICT auto rig 0.90 -> 0.92; fear on the MakeHuman auto rig 0.24 -> 0.33, its sadness 0.74 -> 0.79;
+the rest within 0.03.
+
 The Lee Perry-Smith scan has its eyes closed and its own neutral shading in the texture, which moves no muscle can
 change. The auto-rigged heads' cameras frame the face closer than the hand scenes' (the rig aims them at the face),
 so their neutral baselines differ.

@@ -21,15 +21,12 @@ from benchmarks.harness import rig_head
 from benchmarks.ict_fidelity import COSINE_GOAL, DELTAS, PAIRS, RATIO_GOAL, Fields, cosine
 from engine.geometry.mesh import nearest
 from engine.scene.build import load_scene
+from game.rig.calibrate import POINTS
 
 ROOT = Path(__file__).resolve().parents[1]
 SHARED = ROOT.parent / "shared" / "data"
 SCENES = ROOT / "tests" / "scenes"
 ICT_OBJ = SHARED / "ict_facekit" / "generic_neutral_mesh.obj"
-POINTS = [f"brow_{s}_{e}" for s in "RL" for e in ("inner", "mid", "outer")] + [
-    f"lid_{s}_{e}" for s in "RL" for e in ("upper", "lower")] + [
-    "lip_corner_R", "lip_corner_L", "upper_lip_center", "lower_lip_center", "nostril_R", "nostril_L", "cheek_R",
-    "cheek_L", "chin"]
 
 
 def eye_distance(points: dict[str, np.ndarray]) -> float:

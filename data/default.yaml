@@ -86,7 +86,7 @@ muscles:
     angle: 27.79
     falloff_start: 1
     falloff_end: 1.4
-    strength: 0.3842
+    strength: 0.3344
     slide: true
   - name: frontalis_inner_L
     type: sheet
@@ -97,7 +97,7 @@ muscles:
     angle: 27.79
     falloff_start: 1
     falloff_end: 1.4
-    strength: 0.3776
+    strength: 0.3271
     slide: true
   - name: frontalis_outer_R
     type: sheet
@@ -108,7 +108,7 @@ muscles:
     angle: 34.01
     falloff_start: 1
     falloff_end: 1.25
-    strength: 0.1824
+    strength: 0.1692
     slide: true
   - name: frontalis_outer_L
     type: sheet
@@ -119,7 +119,7 @@ muscles:
     angle: 34.01
     falloff_start: 1
     falloff_end: 1.25
-    strength: 0.1821
+    strength: 0.1668
     slide: true
   - name: corrugator_R
     type: linear
@@ -127,7 +127,7 @@ muscles:
     attachment: {at: glabella, offset: [4.32, -6.8, 7.24]}
     insertion: {at: brow_R_mid, offset: [-3.07, 0.51, 7.73]}
     angle: 43.35
-    strength: 0.2398
+    strength: 0.3036
     slide: true
   - name: corrugator_L
     type: linear
@@ -135,7 +135,7 @@ muscles:
     attachment: {at: glabella, offset: [-4.32, -6.8, 7.24]}
     insertion: {at: brow_L_mid, offset: [3.07, 0.51, 7.73]}
     angle: 43.35
-    strength: 0.2413
+    strength: 0.3055
     slide: true
   - name: brow_pads_R
     type: pads
@@ -184,8 +184,8 @@ muscles:
     height: 21.25
     depth: 5.05
     inner: 0
-    strength: 0.3563
-    protrude: 0.3239
+    strength: 0.2743
+    protrude: 0.2493
     sector: [149.15, 342.73]
     sideways: 0.02
     profile: smooth
@@ -198,8 +198,8 @@ muscles:
     height: 21.25
     depth: 5.05
     inner: 0
-    strength: 0.3535
-    protrude: 0.3213
+    strength: 0.2762
+    protrude: 0.2511
     sector: [-162.73, 30.85]
     sideways: 0.02
     profile: smooth
@@ -223,7 +223,7 @@ muscles:
     attachment: {at: eye_R_inner, offset: [-0.03, 5.77, 3.26]}
     insertion: {at: nostril_R, offset: [-3.01, 0.65, 1.07]}
     angle: 29.29
-    strength: 0.1334
+    strength: 0.1419
     slide: true
   - name: levator_nasi_L
     type: linear
@@ -231,7 +231,7 @@ muscles:
     attachment: {at: eye_L_inner, offset: [0.03, 5.77, 3.26]}
     insertion: {at: nostril_L, offset: [3.01, 0.65, 1.07]}
     angle: 29.29
-    strength: 0.1345
+    strength: 0.1415
     slide: true
   - name: nose_pads_R
     type: pads
@@ -279,7 +279,7 @@ muscles:
     angle: 24.5
     falloff_start: 5.3052
     falloff_end: 7.3641
-    strength: 0.1523
+    strength: 0.1614
     slide: true
   - name: levator_labii_L
     type: linear
@@ -289,7 +289,7 @@ muscles:
     angle: 24.5
     falloff_start: 5.3052
     falloff_end: 7.3641
-    strength: 0.1569
+    strength: 0.1615
     slide: true
   - name: zygomatic_minor_R
     type: linear
@@ -297,7 +297,7 @@ muscles:
     attachment: {at: cheekbone_R, offset: [0, 0, -0.5]}
     insertion: {at: upper_lip_center, offset: [-1.7, -0.3, -0.5]}
     angle: 25
-    strength: 0.1076
+    strength: 0.1119
     slide: true
   - name: zygomatic_minor_L
     type: linear
@@ -305,7 +305,7 @@ muscles:
     attachment: {at: cheekbone_L, offset: [0, 0, -0.5]}
     insertion: {at: upper_lip_center, offset: [1.7, -0.3, -0.5]}
     angle: 25
-    strength: 0.1067
+    strength: 0.1111
     slide: true
   - name: zygomatic_major_R
     type: linear
@@ -393,28 +393,28 @@ muscles:
     attachment: {at: lip_corner_R, offset: [-0.81, 2.04, -3.48]}
     insertion: {at: lip_corner_R, offset: [-0.04, -0.62, -0.18]}
     angle: 24.97
-    strength: 0.2166
+    strength: 0.2213
   - name: buccinator_L
     type: linear
     spread: 0.5
     attachment: {at: lip_corner_L, offset: [0.81, 2.04, -3.48]}
     insertion: {at: lip_corner_L, offset: [0.04, -0.62, -0.18]}
     angle: 24.97
-    strength: 0.2173
+    strength: 0.2302
   - name: risorius_R
     type: linear
     wrinkles: 0
     attachment: {at: lip_corner_R, offset: [-5.2, -1.39, -4.49]}
     insertion: {at: lip_corner_R, offset: [-0.3, -0.17, -0.86]}
     angle: 19.9
-    strength: 0.1511
+    strength: 0.1471
   - name: risorius_L
     type: linear
     wrinkles: 0
     attachment: {at: lip_corner_L, offset: [5.2, -1.39, -4.49]}
     insertion: {at: lip_corner_L, offset: [0.3, -0.17, -0.86]}
     angle: 19.9
-    strength: 0.1511
+    strength: 0.1471
   - name: depressor_anguli_R
     type: linear
     spread: 1.5
@@ -459,7 +459,7 @@ muscles:
     angle: 23.85
     falloff_start: 3.6741
     falloff_end: 7.3886
-    strength: 0.1812
+    strength: 0.2172
     slide: true
   - name: depressor_labii_L
     type: linear
@@ -469,7 +469,7 @@ muscles:
     angle: 23.85
     falloff_start: 3.6741
     falloff_end: 7.3886
-    strength: 0.1804
+    strength: 0.1991
     slide: true
   - name: lip_press_R
     type: pads
@@ -573,7 +573,7 @@ muscles:
     attachment: {at: nose_bridge, offset: [0, -1.2, 0.2]}
     insertion: {at: glabella, offset: [0, 0.8, 0]}
     angle: 35
-    strength: 0.2319
+    strength: 0.2285
     slide: true
   - name: mentalis
     type: sphincter
@@ -583,8 +583,8 @@ muscles:
     height: 12.86
     depth: 3.44
     inner: 0
-    strength: 0.72
-    protrude: 0.67
+    strength: 0.687
+    protrude: 0.6393
     sector: [179.04, 360.99]
     sideways: 0
     profile: smooth
@@ -596,8 +596,8 @@ muscles:
     height: 2.3
     depth: 2.29
     inner: 0.44
-    strength: 0.2914
-    protrude: 0.418
+    strength: 0.2995
+    protrude: 0.4296
   - name: lips_pucker
     type: sphincter
     spread: 0.5
@@ -606,8 +606,8 @@ muscles:
     height: 5.49
     depth: 4.73
     inner: 0
-    strength: 0.1523
-    protrude: 0.8429
+    strength: 0.1431
+    protrude: 0.7922
   - name: jaw
     type: jaw
     pivot: jaw_hinge

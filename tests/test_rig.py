@@ -111,31 +111,34 @@ def test_rigged_scenes_check_render_and_export(rigged, name, tmp_path):
 
 
 @pytest.mark.parametrize("name", list(HEADS))
-def test_every_rigged_muscle_reaches_as_far_as_on_the_reference_rig(rigged, name):
-    """game.rig.calibrate: on any head a muscle at contraction 1 moves the skin as far, in the head's own
-    proportion, as it does on ICT where the tables are tuned (or is left alone where landmarks are far off)."""
+def test_every_rigged_muscle_moves_the_face_as_far_as_on_the_reference_rig(rigged, name):
+    """game.rig.calibrate: on any head a muscle at contraction 1 moves the landmarks where a face is read (brows,
+    lids, lips, nostrils, cheeks, chin) as far, per eye distance, as on ICT where the tables are tuned; a muscle
+    that moves them another way, or none of them much, reaches as far in the head's own proportion; one whose
+    factor would be extreme is left alone (a landmark is off there)."""
     from engine.scene.build import load_scene
     from game.rig import standard
-    from game.rig.calibrate import CORNER_RISE, GAIN_LIMITS, corner_rises, reaches
+    from game.rig.calibrate import GAIN_LIMITS, RISE_ONLY, motion_gain, motions, reaches
 
     marks = yaml.safe_load(rigged[name].with_name(f"{name}_landmarks.yaml").read_text())
     ict = yaml.safe_load(HEADS["ict"][1].read_text())
     scale = (np.linalg.norm(np.subtract(marks["eye_R_outer"], marks["eye_L_outer"]))
              / np.linalg.norm(np.subtract(ict["eye_R_outer"], ict["eye_L_outer"])))
     scene = load_scene(rigged[name])
+    moved = motions(scene)
+    gains = {m: motion_gain(m, moved[m]) for m in moved}
+    by_motion = {m for m, g in gains.items() if g is not None and abs(g - 1.0) < 0.01}
+    assert len(by_motion) >= 25, gains
+    # a smile and a frown read by the lip corners' rise: their pullers are matched there on every head
+    assert {f"{m[:-2]}_{side}" for m in RISE_ONLY for side in "RL"} <= by_motion, gains
     found = reaches(scene)
     ratios = {m: found[m] / (standard.REACH_CM[standard.right_name(m)] * scale) for m in found
-              if standard.right_name(m) in standard.REACH_CM and standard.right_name(m) not in CORNER_RISE}
-    # the lip corner's pullers are calibrated where the smile and the frown are read: the corner's rise
-    rises = corner_rises(scene)
-    assert len(rises) == 2 * len(CORNER_RISE)
-    assert all(rise == pytest.approx(CORNER_RISE[standard.right_name(m)][1], rel=0.01) for m, rise in rises.items())
-    assert len(ratios) >= 20
+              if standard.right_name(m) in standard.REACH_CM and m not in by_motion}
     calibrated = [r for r in ratios.values() if 1 / GAIN_LIMITS[1] < r < 1 / GAIN_LIMITS[0]]
-    assert len(calibrated) >= 0.9 * len(ratios), ratios
-    # one factor for every muscle: the rig's scale (from the registration) is not exactly the eye distance's
-    middle = float(np.median(calibrated))
-    assert 0.8 < middle < 1.25 and all(abs(r / middle - 1.0) < 0.05 for r in calibrated), ratios
+    # one factor for every reach-matched muscle: the rig's scale (from the registration) is not the eye distance's
+    if calibrated:
+        middle = float(np.median(calibrated))
+        assert 0.8 < middle < 1.25 and all(abs(r / middle - 1.0) < 0.05 for r in calibrated), ratios
 
 
 def test_gaze_and_lids_only_where_the_head_has_eyes(rigged):
