@@ -117,6 +117,8 @@ def add_view_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--no-wrinkles", action="store_true",
                         help="shade no skin lines where the skin is compressed (the scene's 'wrinkles')")
     parser.add_argument("--no-shadows", action="store_true", help="the key light casts no shadows")
+    parser.add_argument("--no-occlusion", action="store_true",
+                        help="no ambient occlusion (cavities such as an open mouth lit like the cheek)")
 
 
 @dataclass
@@ -126,10 +128,13 @@ class View:
     target: np.ndarray | None = None
     distance: float | None = None
     shadows: bool = True
+    occlusion: bool = True
 
     def apply(self, camera: OrbitCamera, settings: RenderSettings) -> None:
-        """Set the orbit camera, and make it the view Home returns to; and whether the key casts shadows."""
+        """Set the orbit camera, and make it the view Home returns to; whether the key casts shadows and the
+        cavities are occluded."""
         settings.shadows = self.shadows
+        settings.occlusion = self.occlusion
         for key in ("yaw", "pitch", "distance"):
             if getattr(self, key) is not None:
                 setattr(camera, key, getattr(self, key))
@@ -149,6 +154,7 @@ def parse_view(args: argparse.Namespace, scene: Scene) -> View:
         pitch=parse_number(args.pitch, "--pitch", -89, 89) if args.pitch is not None else None,
         distance=parse_number(args.distance, "--distance", 0.05, 20) if args.distance is not None else None,
         shadows=not getattr(args, "no_shadows", False),
+        occlusion=not getattr(args, "no_occlusion", False),
     )
     if args.target is not None:
         text = args.target.strip()

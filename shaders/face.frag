@@ -3,6 +3,7 @@ in vec3 v_view_pos;
 in vec3 v_normal;
 in vec4 v_tangent;
 in vec2 v_uv;
+in float v_occlusion;
 
 uniform sampler2D u_diffuse_map;
 uniform sampler2D u_normal_map;
@@ -40,6 +41,9 @@ uniform float u_fill_intensity;
 uniform vec3 u_rim_dir;
 uniform vec3 u_rim_colour;     // colour x intensity
 uniform vec3 u_ambient;
+// How far ambient occlusion (engine/geometry/occlusion.py) dims the light that comes from all around: the
+// ambient, the fill and the rim; 0 none. The key light has its shadow map instead.
+uniform float u_occlusion;
 #ifdef SHADOWS
 // The key light's shadow map (engine/gl/shadow.py): depth compared in the lookup, bilinear, four lookups a texel
 // apart, so a shadow's edge is soft over about three texels as light scattering in skin makes it. Builds without
@@ -133,8 +137,9 @@ void main() {
     // (the products of the lights' uniforms are grouped as the compiler grouped the constants they replace, so
     // the editor's rig gives the same pixels to the bit)
     float shadow = key_light();
-    vec3 colour = base * (u_ambient + u_key_intensity * (mix(key, wrap, 0.5) * shadow * u_key_colour)
-                          + fill * (u_fill_intensity * u_fill_colour))
-                + mat.specular_shininess.rgb * (spec * shadow) * u_key_specular + u_rim_colour * rim;
+    float sky = 1.0 - u_occlusion * v_occlusion;
+    vec3 colour = base * (u_ambient * sky + u_key_intensity * (mix(key, wrap, 0.5) * shadow * u_key_colour)
+                          + fill * sky * (u_fill_intensity * u_fill_colour))
+                + mat.specular_shininess.rgb * (spec * shadow) * u_key_specular + u_rim_colour * (rim * sky);
     frag_colour = vec4(pow(colour, vec3(1.0 / 1.1)), alpha);
 }

@@ -7,6 +7,7 @@ in vec3 a_position;
 in vec3 a_normal;
 in vec2 a_uv;
 in vec4 a_tangent;
+in float a_occlusion;  // baked ambient occlusion of the rest surface (engine/geometry/occlusion.py)
 
 uniform mat4 u_view;
 uniform mat4 u_projection;
@@ -23,6 +24,7 @@ out vec3 v_view_pos;
 out vec3 v_normal;
 out vec4 v_tangent;
 out vec2 v_uv;
+out float v_occlusion;
 #ifdef WRINKLES
 // skin lines (face.frag): each family's phase, fixed to the skin by the rest position, and its weight
 out vec4 v_phase;
@@ -58,6 +60,7 @@ void main() {
     vec3 t = a_tangent.xyz - n * dot(n, a_tangent.xyz);
     v_tangent = vec4(rot * t, a_tangent.w);
     v_uv = a_uv;
+    v_occlusion = a_occlusion;
 #ifdef CLASS_IDS
     v_class = uint(a_class + 0.5);  // flat: each triangle takes its last (provoking) vertex's class
 #endif

@@ -258,6 +258,7 @@ def test_dataset_pixels_equal_a_fresh_render(tmp_path):
     with HeadlessRenderer(scene, 96, 96, 4, "textured") as fresh:
         fresh.gl.blend_mipmaps = False  # as datasets sample their textures
         fresh.settings.shadows = False  # and draw without shadows by default
+        fresh.settings.occlusion = False  # nor ambient occlusion
         for i in (2, 0, 1):
             s = sample(config, scene.spec.facs, 2, i)
             kinds.add(s.backdrop["kind"])
@@ -293,6 +294,7 @@ def test_the_gains_in_the_draw_equal_their_numpy_twin(tmp_path):
     with HeadlessRenderer(scene, 128, 128, 0, "textured") as plain:
         plain.gl.blend_mipmaps = False
         plain.settings.shadows = False  # as datasets draw by default
+        plain.settings.occlusion = False  # nor ambient occlusion
         for i in range(6):
             s = sample(config, scene.spec.facs, 5, i)
             plain.set_face(s.contractions)
@@ -474,6 +476,7 @@ def test_one_draw_gives_the_mask_and_depth_of_a_separate_label_pass(tmp_path):
     plain = HeadlessRenderer(head.scene, size, size, 0, "textured")
     plain.gl.blend_mipmaps = False  # as datasets sample their textures
     plain.settings.shadows = False  # and draw without shadows by default
+    plain.settings.occlusion = False  # nor ambient occlusion
     try:
         assert gl.glGetFragDataLocation(plain.gl.face.id, b"class_id") == -1  # the editor's shader
         head.renderer.window.switch_to()

@@ -211,6 +211,7 @@ def test_a_dataset_with_lights_labels_what_it_lit(tmp_path):
     with HeadlessRenderer(scene, 96, 96, 0, "textured") as fresh:
         fresh.gl.blend_mipmaps = False  # as datasets sample their textures
         fresh.settings.shadows = False  # and draw without shadows by default
+        fresh.settings.occlusion = False  # nor ambient occlusion
         for plain, lit in zip(labels["plain"], labels["lit"], strict=True):
             assert "lights" not in plain
             assert {k: v for k, v in lit.items() if k != "lights"} == plain

@@ -116,6 +116,7 @@ class RenderSettings:
     highlight: str | None = None  # the zone/muscle being edited (last key used, or last reloaded)
     background: tuple[float, float, float] = (0.16, 0.17, 0.19)
     shadows: bool = True  # the key light casts shadows (engine/gl/shadow.py)
+    occlusion: bool = True  # ambient occlusion darkens cavities (engine/geometry/occlusion.py)
 
 
 @dataclass

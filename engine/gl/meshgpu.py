@@ -136,7 +136,7 @@ def _mipmapped(rgba: np.ndarray, path: Path, cache: Path | None) -> None:
 
 
 class GpuMesh:
-    ATTRIBUTES = ("a_position", "a_normal", "a_uv", "a_tangent", "a_span")
+    ATTRIBUTES = ("a_position", "a_normal", "a_uv", "a_tangent", "a_occlusion", "a_span")
 
     def __init__(self, mesh: MeshData, warnings: list[str], cache: Path | None = None, strain: bool = False) -> None:
         """``cache``: the folder for decoded textures (see decode_image) and entry strains, or None. ``strain``:
@@ -152,6 +152,7 @@ class GpuMesh:
             "a_normal": (mesh.normals[vp].astype(np.float32), 3),
             "a_uv": (mesh.vertex_uv.astype(np.float32), 2),
             "a_tangent": (mesh.vertex_tangent.astype(np.float32), 4),
+            "a_occlusion": (np.zeros(len(vp), np.float32), 1),  # set_occlusion: baked on first use
         }
         self._buffers = {name: _buffer(data) for name, (data, _) in self._arrays.items()}
         self._span_buffer = _buffer(np.zeros((self.vertex_count, 2), np.int32), gl.GL_DYNAMIC_DRAW)
@@ -206,6 +207,12 @@ class GpuMesh:
         gl.glBindVertexArray(0)
         self._vaos[program_id] = vao
         return vao
+
+    def set_occlusion(self, per_position: np.ndarray) -> None:
+        """Upload the ambient occlusion of each mesh position (engine.geometry.occlusion) to its render vertices."""
+        data = np.ascontiguousarray(np.asarray(per_position, dtype=np.float32)[self.mesh.vertex_pos])
+        self._arrays["a_occlusion"] = (data, 1)
+        upload(self._buffers["a_occlusion"], data)
 
     def bind_rest(self, location: int) -> None:
         """The rest positions as attribute ``location`` of the bound vertex array."""

@@ -14,6 +14,7 @@ from engine.deform.influence import MAX_DEFORMERS, MAX_ROTATIONS
 from engine.deform.strain import FAMILIES, Wrinkles, skin_origin
 from engine.geometry.mesh import MeshData
 from engine.geometry.objfile import Material
+from engine.geometry.occlusion import mesh_occlusion
 from engine.geometry.shadow import casters
 from engine.gl.framebuffer import screen_rect
 from engine.gl.lights import DEFAULT_LIGHTS, LightRig
@@ -26,6 +27,7 @@ WIRE_COLOUR = (0.1, 0.12, 0.14, 1.0)
 # the shadow casters' grid cell, in head sizes (engine/geometry/shadow.py casters): 2.7 mm on a 40 cm head, 0.39 of
 # the default head's 68k triangles, shadows as drawn with all of them to a few pixels
 CASTER_CELL = 1.0 / 150.0
+OCCLUSION = 1.0  # the editor's: ambient occlusion at full strength (Renderer.occlusion; datasets draw none by default)
 MATERIALS_BINDING = 3  # uniform buffer binding point of the material table (0 is pyglet's WindowBlock: the 2D HUD)
 ZONE_COLOURS = [(0.95, 0.35, 0.25), (0.25, 0.75, 0.95), (0.35, 0.9, 0.35), (0.95, 0.8, 0.2), (0.8, 0.4, 0.95),
                 (0.95, 0.55, 0.75), (0.5, 0.95, 0.85), (0.9, 0.9, 0.9)]
@@ -100,11 +102,18 @@ def _set_deformation(program: Program, u: Uniforms, deformation: tuple[np.ndarra
 class Renderer:
     def __init__(self, mesh: MeshData, warnings: list[str], double_sided: bool = False,
                  cache: Path | None = None, wrinkles: Wrinkles | None = None,
-                 programs: ProgramCache | None = None) -> None:
+                 programs: ProgramCache | None = None, receivers: np.ndarray | None = None) -> None:
         """``wrinkles``: skin lines where deformers compress the skin (None or disabled: the plain shaders).
         ``programs``: compiled programs to share with renderers made before or after this one in the same
-        context (its owner deletes them); by default this renderer has its own."""
+        context (its owner deletes them); by default this renderer has its own. ``receivers``: the positions
+        ambient occlusion darkens (the skin; default every drawn one)."""
         self.mesh = mesh
+        self._cache = cache
+        self._receivers = receivers
+        # ambient occlusion (engine/geometry/occlusion.py): how far it dims the ambient, fill and rim light in
+        # what the mesh hides from the sky, 0 none; baked on the first draw that uses it
+        self.occlusion = OCCLUSION
+        self._occlusion_baked = False
         self._own_programs = programs is None
         self.programs = programs if programs is not None else ProgramCache()
         self.double_sided = double_sided
@@ -386,6 +395,8 @@ class Renderer:
         viewport = (bound[0], bound[1], bound[2], bound[3])
         # the passes before the draw set their own state: the draw's is set after them
         self._capture()
+        if self.occlusion > 0.0 and not self._occlusion_baked:
+            self._bake_occlusion()
         if self.cast_shadows != self._face_shadows:  # --no-shadows or a dataset: the build without lookups
             self._make_face_program()
         if self.cast_shadows:
@@ -421,6 +432,7 @@ class Renderer:
         if self._skin is not None:  # the skin lines' view-dependent uniforms (shaders/face.*)
             self._u.float("u_pixels", 0.5 * float(projection[1, 1]) * viewport[3])
             self._u.vec3s("u_skin_view", self._skin["u_skin_families"] @ np.asarray(view)[:3, :3].T)
+        self._u.float("u_occlusion", self.occlusion)
         for name, value in self.lights.uniforms().items():  # a dozen numbers: cheaper than tracking changes
             if isinstance(value, float):
                 self._u.float(name, value)
@@ -463,6 +475,13 @@ class Renderer:
         gl.glDisable(gl.GL_CULL_FACE)
         if show_zones and self._overlays:
             self._draw_overlays(view, projection)
+
+    def _bake_occlusion(self) -> None:
+        mesh = self.mesh
+        drawn = np.unique(mesh.triangles)
+        receivers = drawn if self._receivers is None else np.intersect1d(self._receivers, drawn)
+        self.gpu.set_occlusion(mesh_occlusion(mesh.rest, mesh.triangles, mesh.normals, receivers, self._cache))
+        self._occlusion_baked = True
 
     def screen_rect(self, width: int, height: int) -> tuple[int, int, int, int] | None:
         """The pixels (x, y, width, height) the last ``draw`` can have covered at this framebuffer size, from a

@@ -11,7 +11,7 @@ from engine.ecs.components import DeformState, RenderSettings, SceneState, Viewp
 from engine.ecs.systems import contraction_vector
 from engine.ecs.world import camera, deformers
 from engine.gl.program import ProgramCache
-from engine.gl.renderer import Renderer
+from engine.gl.renderer import OCCLUSION, Renderer
 
 
 class DeformationSystem(System):
@@ -84,6 +84,7 @@ class RenderSystem(System):
         settings = app.get(RenderSettings)
         cam = camera()
         self.renderer.cast_shadows = settings.shadows
+        self.renderer.occlusion = OCCLUSION if settings.occlusion else 0.0
         self.renderer.draw(cam.view(), cam.projection(vp.width / max(vp.height, 1)), settings.mode,
                            settings.show_zones, settings.background, settings.show_selection)
 
@@ -93,8 +94,10 @@ def add_gl_systems(app: App, programs: ProgramCache | None = None) -> Renderer:
     ``programs``: shared with other renderers of this context (see Renderer)."""
     scene = app.get(SceneState).scene
     known = len(scene.warnings)
-    renderer = Renderer(scene.mesh, scene.warnings, double_sided=scene.spec.double_sided,
-                        cache=cache_beside(scene.spec.path), wrinkles=scene.spec.wrinkles, programs=programs)
+    spec = scene.spec
+    skin = scene.mesh.positions_of(spec.select if spec.select is not None else list(scene.mesh.part_positions))
+    renderer = Renderer(scene.mesh, scene.warnings, double_sided=spec.double_sided,
+                        cache=cache_beside(spec.path), wrinkles=spec.wrinkles, programs=programs, receivers=skin)
     for warning in scene.warnings[known:]:  # textures that exist but cannot be read: say so, on stderr and HUD
         app.report(f"warning: {warning}")
     app.add_system(DeformationSystem(renderer))

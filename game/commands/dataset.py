@@ -46,6 +46,9 @@ def add_parser(sub: argparse._SubParsersAction, common: argparse.ArgumentParser,
     p.add_argument("--shadows", action="store_true",
                    help="the key light casts shadows, as in the editor (the nose's, the brows' into the eye sockets, "
                         "the lips' into an open mouth); off by default: ~6-8 ms more CPU per 512² image on llvmpipe")
+    p.add_argument("--occlusion", action="store_true",
+                   help="ambient occlusion, as in the editor (a mouth without an interior of its own dark inside, "
+                        "nostrils, ears); off by default: baked once per head, a few seconds each")
     p.add_argument("--samples", type=int, choices=(0, 2, 4, 8), default=0,
                    help="multisampling (default 0: dataset speed; 4 for smoother edges)")
     p.add_argument("--workers", type=int, default=2, help="parallel renderers, each with its own GL context "
@@ -155,12 +158,14 @@ def run(args: argparse.Namespace) -> int:
               identities=tuple([json.dumps(d, sort_keys=True) for d in drawn] + head_labels),
               config=str(config_path.resolve()) if config_path else None, seed=args.seed, width=width,
               height=height, samples=args.samples, mode=args.mode, out=str(out.resolve()), suffix=suffix,
-              passes=passes, photos=photos, wrinkles=args.wrinkles, shadows=args.shadows)
+              passes=passes, photos=photos, wrinkles=args.wrinkles, shadows=args.shadows,
+              occlusion=args.occlusion)
     inputs = "\0".join(Path(s).read_text(encoding="utf-8") for s in job.scenes[len(scenes):])
     extra = {"identities": args.identities, "heads": [str(h) for h in heads],
              "generator": identity.generator_digest() if drawn else None,
              **({"wrinkles": True} if args.wrinkles else {}),  # a resumed run must not mix the two
-             **({"shadows": True} if args.shadows else {})}
+             **({"shadows": True} if args.shadows else {}),
+             **({"occlusion": True} if args.occlusion else {})}
     if not config.source.endswith(".yaml") and args.scene:
         print(f"mimika: sampling {config.source}")
     result = run(out, job, args.count, args.workers, manifest(job, config, inputs, extra), args.backend,

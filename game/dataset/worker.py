@@ -69,6 +69,7 @@ class Job:
     photos: tuple[str, ...] = ()  # background photos, sorted
     wrinkles: bool = False  # True: the scenes' skin lines (--wrinkles); False: none, whatever the scenes say
     shadows: bool = False  # True: the key light casts shadows (--shadows), as in the editor
+    occlusion: bool = False  # True: ambient occlusion (--occlusion), as in the editor
 
     def identity_of(self, index: int) -> int:
         return index % len(self.scenes)
@@ -174,6 +175,7 @@ class Head:
         self.renderer.gl.write_classes(classes)
         self.renderer.gl.blend_mipmaps = False  # ≈ 3.7 ms an image; docs/datasets.md, "Speed"
         self.renderer.settings.shadows = job.shadows
+        self.renderer.settings.occlusion = job.occlusion
         self.normals = (LabelPass(self.renderer.gl, classes, job.width, job.height)
                         if "normals" in job.passes else None)
         names = self.config.class_names()
