@@ -110,6 +110,19 @@ on the MakeHuman auto rig 0.09 -> 0.23 (still read happy), on Lee Perry-Smith 0.
 -> 0.71 and the ICT auto rig 0.90 -> 0.92; fear on the MakeHuman auto rig 0.24 -> 0.33, its sadness 0.74 -> 0.79;
 the rest within 0.03.
 
+Ambient occlusion came next (engine/geometry/occlusion.py: the skin dims the light from all around where its rest
+surface hides the sky). The heads without a mouth interior open onto a dark cavity instead of their inner lips lit
+like the cheek: Lee Perry-Smith's surprise 0.34 -> 0.64 and fear 0.25 -> 0.49 (now read as fear), the MakeHuman auto
+rig's fear 0.33 -> 0.48 and anger 0.23 -> 0.33, MakeHuman's hand scene's surprise 0.84 -> 0.97; the artist's shapes
+read much as before (surprise 0.72 -> 0.73, sadness 0.75 -> 0.66, fear 0.16 -> 0.29). It cost surprise on the heads
+that have a mouth of their own (the ICT auto rig 0.57 -> 0.43, the default head 0.55 -> 0.40: the open mouth's inner
+lips and the lids' margins darker) and sadness on ICT (hand 0.79 -> 0.72, auto 0.72 -> 0.66) while the default
+head's anger rose 0.71 -> 0.82. Over the six expressions with a class, ours read 0.536 on average before and 0.545
+with it (the artist's 0.603 and 0.614). At 0.6 of its strength the ICT auto rig's surprise was 0.47, the default
+head's 0.45 and Lee Perry-Smith's 0.58 (fear 0.34): a trade between the two kinds of head, not a fix, so it stays
+at full strength, as the physics has it. Letting the eyeballs and teeth shade the skin too changed the default
+head's and the ICT auto rig's readings by at most 0.01; the skin shades itself only (they move on their own).
+
 The Lee Perry-Smith scan has its eyes closed and its own neutral shading in the texture, which moves no muscle can
 change. The auto-rigged heads' cameras frame the face closer than the hand scenes' (the rig aims them at the face),
 so their neutral baselines differ.

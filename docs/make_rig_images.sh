@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The README's rigging sheet: heads that were not made for mimika (from ../shared/data: the Lee Perry-Smith scan,
-# CC BY 3.0, and ICT-FaceKit, MIT), each rigged by one `mimika rig` command, then their neutral face and the seven
+# CC BY 3.0, MakeHuman's head, CC0, and ICT-FaceKit, MIT), each rigged by one `mimika rig` command, then their neutral face and the seven
 # expressions rendered with mimika's own render command. Only the rendered pictures are kept.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -9,7 +9,7 @@ out=docs/images
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 faces="neutral joy surprise sadness anger fear disgust contempt"
-for head in lee_perry_smith/LeePerrySmith ict_facekit/generic_neutral_mesh; do
+for head in lee_perry_smith/LeePerrySmith makehuman_head/makehuman_head ict_facekit/generic_neutral_mesh; do
     name=$(basename "$head")
     $m rig "../shared/data/$head.obj" --out "$tmp/$name.yaml" --quiet
     for face in $faces; do
@@ -25,7 +25,7 @@ from pathlib import Path
 from PIL import Image
 
 tmp, out, faces = Path(sys.argv[1]), Path(sys.argv[2]), sys.argv[3:]
-rows = ["LeePerrySmith", "generic_neutral_mesh"]
+rows = ["LeePerrySmith", "makehuman_head", "generic_neutral_mesh"]
 sheet = Image.new("RGB", (256 * len(faces), 256 * len(rows)))
 for r, row in enumerate(rows):
     for c, face in enumerate(faces):

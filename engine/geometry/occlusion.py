@@ -81,8 +81,7 @@ def mesh_occlusion(rest: np.ndarray, triangles: np.ndarray, normals: np.ndarray,
     """Per position: ``ambient_occlusion`` of the ``receivers`` (position indices) under their own triangles, 0
     for the other positions; through the ``cache`` folder (engine.core.cache; seconds on a 30k-position head).
     The receivers are the skin, and it shades itself only: eyeballs, teeth and lashes turn and slide over it
-    (gaze, jaw, lids), so what they hide at rest is not what they hide once they moved; under the eyeballs the
-    lids' margins came out as a dark rim that a raised lid (AU5) carried up, and surprise read 0.40 for 0.55."""
+    (gaze, jaw, lids), so what they hide at rest is not what they hide once they moved."""
     receivers = np.unique(np.asarray(receivers, dtype=np.int64))
 
     def compute() -> dict[str, np.ndarray]:
