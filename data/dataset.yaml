@@ -118,3 +118,6 @@ classes:
   - {name: mouth, objects: [mouth]}
   - {name: teeth, objects: [mouth], uv: [0.5, 0.5, 1.0, 1.0]}
   - {name: tongue, objects: [mouth], uv: [0.5, 0.0, 1.0, 0.5]}
+  # what `mimika rig` gives a head without teeth (game/rig/teeth.py), for --heads
+  - {name: teeth, objects: [mimika_teeth]}
+  - {name: tongue, objects: [mimika_tongue]}

@@ -94,3 +94,31 @@ def test_other_axes_select_the_same_vertices(tmp_path):
         moved_a = np.linalg.norm(basis_a.delta, axis=1)
         moved_b = np.linalg.norm(basis_b.delta, axis=1)
         assert np.allclose(moved_a, moved_b)
+
+
+def test_extra_obj_files_join_the_mesh(tmp_path):
+    """mesh.extra: another OBJ's objects are drawn and named as the first file's; its materials come along."""
+    from engine.core.errors import SceneError
+    from engine.scene.spec import load_scene_spec
+
+    grid_obj(tmp_path / "grid.obj")
+    write(tmp_path / "cap.mtl", "newmtl cap_red\nKd 0.8 0.1 0.1\n")
+    write(tmp_path / "cap.obj", "mtllib cap.mtl\nv 0 0 1\nv 1 0 1\nv 0 1 1\no cap\nusemtl cap_red\nf 1 2 3\n")
+    scene = load_scene(write(tmp_path / "scene.yaml", GRID_SCENE.replace(
+        "  obj: grid.obj\n", "  obj: grid.obj\n  extra: [cap.obj]\n")))
+    base = load_scene(write(tmp_path / "plain.yaml", GRID_SCENE))
+    assert set(scene.mesh.part_positions) == {*base.mesh.part_positions, "cap"}
+    cap = scene.mesh.part_positions["cap"]
+    assert np.allclose(scene.mesh.rest[cap], [[0, 0, 1], [1, 0, 1], [0, 1, 1]])
+    assert np.array_equal(scene.mesh.rest[: len(base.mesh.rest)], base.mesh.rest), "the first file's order is kept"
+    assert scene.obj.materials["cap_red"].diffuse == (0.8, 0.1, 0.1)
+    assert np.array_equal(scene.bases[0].index, base.bases[0].index), "zones select from mesh.select as before"
+    # an object named in both files, and a missing file: errors that say where
+    write(tmp_path / "twin.obj", "v 0 0 1\nv 1 0 1\nv 0 1 1\no front\nf 1 2 3\n")
+    with pytest.raises(SceneError, match="object 'front' is in both grid.obj and twin.obj"):
+        load_scene(write(tmp_path / "twin.yaml", GRID_SCENE.replace("  obj: grid.obj\n",
+                                                                    "  obj: grid.obj\n  extra: [twin.obj]\n")))
+    with pytest.raises(SceneError, match="'extra' OBJ file .*gone.obj' not found") as err:
+        load_scene_spec(write(tmp_path / "gone.yaml", GRID_SCENE.replace("  obj: grid.obj\n",
+                                                                         "  obj: grid.obj\n  extra: [gone.obj]\n")))
+    assert err.value.line == 3

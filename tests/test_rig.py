@@ -141,6 +141,36 @@ def test_every_rigged_muscle_moves_the_face_as_far_as_on_the_reference_rig(rigge
         assert 0.8 < middle < 1.25 and all(abs(r / middle - 1.0) < 0.05 for r in calibrated), ratios
 
 
+@pytest.mark.parametrize("name", ["lee_perry_smith", "makehuman"])
+def test_a_head_without_teeth_gets_them_behind_its_lips(rigged, name, tmp_path):
+    """game.rig.teeth: the scan and MakeHuman's head have no teeth or tongue; the rig writes the generated head's
+    beside the scene (mesh.extra), the jaw turns the lower row, and they show only when the mouth opens: at rest
+    the face is drawn as without them (nothing pokes through the lips), open they fill part of the cavity."""
+    scene = rigged[name]
+    data = yaml.safe_load(scene.read_text())
+    assert data["mesh"]["extra"] == [f"{name}_mouth.obj"] and (scene.parent / f"{name}_mouth.obj").is_file()
+    pieces = ["mimika_teeth", "mimika_tongue"]
+    assert data["mesh"]["draw"][-2:] == pieces and not set(pieces) & set(data["mesh"]["select"])
+    assert [m["rigid"] for m in data["muscles"] if "rigid" in m] == [pieces]
+    assert "extra" not in yaml.safe_load(rigged["ict"].read_text())["mesh"], "ICT-FaceKit has teeth of its own"
+    text = scene.read_text()
+    bare = scene.with_name(f"{name}_bare.yaml")
+    bare.write_text(text.replace(", mimika_teeth, mimika_tongue]", "]").replace(
+        "    rigid: [mimika_teeth, mimika_tongue]\n", "").replace(
+        f"  extra: [{name}_mouth.obj]  # teeth and tongue: the head has none\n", ""))
+    shots = {}
+    for label, path in (("teeth", scene), ("bare", bare)):
+        for pose, extra in (("rest", []), ("open", ["--au", "AU26=1", "--au", "AU25=1"])):
+            out = tmp_path / f"{label}_{pose}.png"
+            result = mimika("render", str(path), "--out", str(out), "--size", "200x200", "--no-plugins", *extra,
+                            cwd=scene.parent)
+            assert result.returncode == 0, result.stderr
+            shots[label, pose] = np.asarray(Image.open(out).convert("L")).astype(int)
+    assert (np.abs(shots["teeth", "rest"] - shots["bare", "rest"]) > 10).sum() < 10
+    shown = shots["teeth", "open"] - shots["bare", "open"]
+    assert (shown > 25).sum() > 30, "the open mouth shows teeth, lighter than the cavity behind them"
+
+
 def test_gaze_and_lids_only_where_the_head_has_eyes(rigged):
     with_eyes = yaml.safe_load(rigged["ict"].read_text())
     without = yaml.safe_load(rigged["lee_perry_smith"].read_text())

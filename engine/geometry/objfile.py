@@ -54,6 +54,27 @@ class ObjData:
 MAX_COORDINATE = 1e9
 
 
+def merge_obj(base: ObjData, extra: ObjData) -> ObjData:
+    """``base`` with ``extra``'s objects and materials added (its indices moved past base's); a name both use is
+    an error naming the two files."""
+    same = [name for name in extra.parts if name in base.parts]
+    if same:
+        raise SceneError(f"object '{same[0]}' is in both {base.path.name} and {extra.path.name}; rename one "
+                         "(objects are named by the OBJ's o/g lines)", extra.path, extra.parts[same[0]].line)
+    clash = [m for m, mat in extra.materials.items() if m in base.materials and base.materials[m] != mat]
+    if clash:
+        raise SceneError(f"material '{clash[0]}' of {extra.path.name} differs from the one of that name in "
+                         f"{base.path.name}; rename one", extra.path, extra.materials[clash[0]].line)
+    nv, nt = len(base.positions), len(base.uvs)
+    parts = dict(base.parts)
+    for name, part in extra.parts.items():
+        parts[name] = ObjPart(name, part.line, [v + nv for v in part.corners_v],
+                              [t + nt if t >= 0 else t for t in part.corners_vt], list(part.materials))
+    return ObjData(base.path, np.concatenate([base.positions, extra.positions]),
+                   np.concatenate([base.uvs.reshape(-1, 2), extra.uvs.reshape(-1, 2)]), parts,
+                   {**base.materials, **extra.materials}, [*base.warnings, *extra.warnings])
+
+
 def _floats(path: Path, line_no: int, values: list[str], count: int, what: str) -> list[float]:
     if len(values) < count:
         raise SceneError(f"'{what}' needs {count} numbers, got {len(values)}", path, line_no)

@@ -14,7 +14,7 @@ from engine.deform.muscle import keep_half_space
 from engine.deform.registry import ZONES, BuildContext
 from engine.deform.spread import spread_cached
 from engine.geometry.mesh import MeshData, build_mesh
-from engine.geometry.objfile import ObjData, read_obj
+from engine.geometry.objfile import ObjData, merge_obj, read_obj
 from engine.scene.basis_cache import build_all
 from engine.scene.spec import DeformerSpec, SceneSpec, is_file, load_scene_spec
 
@@ -32,8 +32,10 @@ class Scene:
 def _check_parts(spec: SceneSpec, obj: ObjData, names: list[str], key: str) -> None:
     for name in names:
         if name not in obj.parts:
+            files = " + ".join(p.name for p in [obj.path, *spec.extra_paths])
             raise SceneError(
-                f"'{key}' names object '{name}', but {obj.path.name} has: {', '.join(obj.parts)}"
+                f"'{key}' names object '{name}', but {files} {'have' if spec.extra_paths else 'has'}: "
+                f"{', '.join(obj.parts)}"
                 f"{did_you_mean(name, obj.parts)}",
                 spec.path, spec.lines.get(f"mesh.{key}", spec.lines["mesh"]),
             )
@@ -50,6 +52,8 @@ def build_scene(spec: SceneSpec, obj: ObjData | None = None) -> Scene:
             problem = "is a folder, not a file" if is_file(spec.obj_path, folder=True) else "not found"
             raise SceneError(f"OBJ file '{spec.obj_path}' {problem}", spec.path, spec.lines.get("mesh.obj"))
         obj = read_obj(spec.obj_path, cache_beside(spec.path))  # the parse kept beside the scene (issue 16)
+        for extra in spec.extra_paths:
+            obj = merge_obj(obj, read_obj(extra, cache_beside(spec.path)))
     zone_parts = zone_object_names(spec)
     draw = spec.draw if spec.draw is not None else [p for p in obj.parts if p not in zone_parts]
     _check_parts(spec, obj, draw, "draw")

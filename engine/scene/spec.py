@@ -52,6 +52,8 @@ WRINKLE_FIELDS = {
 
 MESH_FIELDS = {
     "obj": Field("str", "path of the OBJ file, relative to the scene file", required=True),
+    "extra": Field("str_list", "more OBJ files, relative to the scene, whose objects join the mesh (teeth, a "
+                   "mouth interior, hair): drawn, selected and named as the first file's"),
     "up": Field("str", "axis pointing up in the OBJ", default="+y", extra={"choices": AXIS_NAMES}),
     "front": Field("str", "axis the face looks along", default="+z", extra={"choices": AXIS_NAMES}),
     "units": Field("str", "length unit of the OBJ: glTF export scales the head to metres by it (omitted: 1 unit "
@@ -148,6 +150,7 @@ class SceneSpec:
     raw: LineDict = field(repr=False, default_factory=LineDict)
     facs: Facs = field(default_factory=Facs)  # action units and expressions, checked against the deformers
     files: list[Path] = field(default_factory=list)  # files the deformers read (hot reload watches them)
+    extra_paths: list[Path] = field(default_factory=list)  # mesh.extra: OBJ files merged after obj_path
     materials: dict[str, dict[str, Any]] = field(default_factory=dict)  # mesh.materials overrides (+ "__line__")
     wrinkles: Wrinkles = field(default_factory=Wrinkles)  # skin-line shading (top-level 'wrinkles')
 
@@ -283,6 +286,16 @@ def load_scene_spec(path: Path | str, reserved_keys: dict[str, str] | None = Non
             if not is_file(obj_path):  # here, not only when the mesh is loaded, so it is reported in file order
                 problem = "is a folder, not a file" if is_file(obj_path, folder=True) else "not found"
                 raise SceneError(f"OBJ file '{obj_path}' {problem}", file, line)
+    extra_paths: list[Path] = []
+    with ctx.attempt():
+        if isinstance(mesh_node, LineDict) and isinstance(mesh_node.get("extra"), list):
+            line = mesh_node.line_of("extra")
+            for name in mesh_node["extra"]:
+                extra = resolve_path(path.parent, str(name), file, line, "'extra'")
+                if not is_file(extra):
+                    problem = "is a folder, not a file" if is_file(extra, folder=True) else "not found"
+                    raise SceneError(f"'extra' OBJ file '{extra}' {problem}", file, line)
+                extra_paths.append(extra)
     landmarks: dict[str, Any] = {}
     if top["landmarks"] is not None:
         line = doc.line_of("landmarks")
@@ -337,7 +350,7 @@ def load_scene_spec(path: Path | str, reserved_keys: dict[str, str] | None = Non
         select=select, double_sided=double_sided,
         lines={"mesh": doc.line_of("mesh"), **{f"mesh.{k}": v for k, v in mesh_node.key_lines.items()}},
         landmarks=landmarks, camera=cam, deformers=deformers, systems=list(systems), raw=doc,
-        facs=facs, files=_named_files(deformers), materials=materials, wrinkles=wrinkles,
+        facs=facs, files=_named_files(deformers), materials=materials, wrinkles=wrinkles, extra_paths=extra_paths,
     )
 
 

@@ -72,7 +72,8 @@ def run(args: argparse.Namespace) -> int:
 
 def outputs(scene: Path, with_landmarks: bool) -> list[Path]:
     stem = scene.with_suffix("")
-    return [scene, Path(f"{stem}_facs.yaml")] + ([Path(f"{stem}_landmarks.yaml")] if with_landmarks else [])
+    return [scene, Path(f"{stem}_facs.yaml"), Path(f"{stem}_mouth.obj"), Path(f"{stem}_mouth.mtl")] + (
+        [Path(f"{stem}_landmarks.yaml")] if with_landmarks else [])
 
 
 def backup(path: Path) -> tuple[Path, Path | None]:

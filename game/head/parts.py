@@ -64,6 +64,77 @@ def eyeball(centre: Array, radius: float, name: str, n_lat: int = 24, n_lon: int
     return Part(name, pos, f, uv, f.copy(), vertex_normals(pos, f))
 
 
+def dental(mouth: Array, hw: float, lf: float, front_z: float, lower_top: float = 0.08) -> list[tuple[Array, Array]]:
+    """The upper and lower teeth rows (two curved slabs following the dental arch) and the tongue (a flattened
+    ellipsoid on the cavity's floor), each (positions, faces wound outward), in a head frame of centimetres (x
+    right, y up, z front): ``mouth`` the mouth's centre on the lip line, ``hw`` its half width, ``lf`` the lower
+    face's height factor, ``front_z`` the depth of the teeth's front, ``lower_top`` how far below the lip line
+    the lower row's edge lies. The generated head's mouth holds them, and `mimika rig` gives them to a head that
+    has none (game/rig/teeth.py)."""
+    _, my, _ = mouth
+    out = []
+    for upper in (True, False):
+        radius = 2.35 * hw / 2.5 if upper else 2.2 * hw / 2.5
+        arc_c = np.array([0.0, 0.0, front_z - radius - (0.0 if upper else 0.12)])
+        ang = np.linspace(-1.15, 1.15, 25)
+        if upper:
+            y0, y1 = my - 0.05, my + 0.95
+        else:
+            y0, y1 = my - 0.9, my - lower_top
+        ring_pts = []
+        for rr, yy in ((radius, y0), (radius, y1), (radius - 0.55, y1), (radius - 0.55, y0)):
+            ring_pts.append(
+                np.column_stack(
+                    [arc_c[0] + rr * np.sin(ang), np.full(len(ang), yy), arc_c[2] + rr * np.cos(ang)]
+                )
+            )
+        p = np.vstack(ring_pts)
+        m = len(ang)
+        f = []
+        for s in range(4):
+            a0, a1 = s * m, ((s + 1) % 4) * m
+            i = np.arange(m - 1)
+            f.append(np.column_stack([a0 + i, a1 + i, a1 + i + 1]))
+            f.append(np.column_stack([a0 + i, a1 + i + 1, a0 + i + 1]))
+        # end caps
+        for e in (0, m - 1):
+            f.append(np.array([[e, m + e, 2 * m + e], [e, 2 * m + e, 3 * m + e]]))
+        tooth_centre = np.array([0.0, 0.5 * (y0 + y1), arc_c[2]])
+        ff = np.concatenate(f)
+        # wind so normals leave the slab: compare with the slab's mid-surface, not the arch centre
+        a, b, c = (p[ff[:, k]] for k in range(3))
+        nrm = np.cross(b - a, c - a)
+        cen = (a + b + c) / 3.0
+        horiz = cen - tooth_centre
+        horiz[:, 1] = 0.0
+        rad = np.linalg.norm(horiz, axis=1, keepdims=True)
+        mid = tooth_centre + horiz / np.maximum(rad, 1e-9) * (radius - 0.275)
+        mid[:, 1] = 0.5 * (y0 + y1)
+        outward = np.einsum("ij,ij->i", nrm, cen - mid) > 0
+        ff[~outward] = ff[~outward][:, [0, 2, 1]]
+        out.append((p, ff))
+
+    tl = np.linspace(0.0, np.pi, 11)[1:-1]
+    tlo = np.linspace(0.0, 2.0 * np.pi, 20, endpoint=False)
+    la, lo = np.meshgrid(tl, tlo, indexing="ij")
+    td = np.column_stack(
+        [(np.sin(la) * np.cos(lo)).ravel(), (np.sin(la) * np.sin(lo)).ravel(), np.cos(la).ravel()]
+    )
+    td = np.vstack([[0.0, 0.0, 1.0], td, [0.0, 0.0, -1.0]])
+    tc = np.array([0.0, my - 1.05 * lf, front_z - 2.2])
+    tp = tc + td * np.array([1.65 * hw / 2.5, 0.55, 1.9])
+    trows = 1 + np.arange(len(tl) * len(tlo)).reshape(len(tl), len(tlo))
+    jj = np.arange(len(tlo))
+    jn2 = (jj + 1) % len(tlo)
+    tf = [np.column_stack([np.zeros(len(tlo), int), trows[0, jj], trows[0, jn2]])]
+    for k in range(len(tl) - 1):
+        tf.append(np.column_stack([trows[k, jj], trows[k + 1, jj], trows[k + 1, jn2]]))
+        tf.append(np.column_stack([trows[k, jj], trows[k + 1, jn2], trows[k, jn2]]))
+    tf.append(np.column_stack([trows[-1, jj], np.full(len(tlo), len(tp) - 1), trows[-1, jn2]]))
+    out.append((tp, _wind_outward(tp, np.concatenate(tf), tc)))
+    return out
+
+
 def mouth_interior(an: Anatomy, skin: Skin) -> Part:
     """A dark sack hung from the lips' inner margin, with teeth rows and a tongue inside.
 
@@ -118,70 +189,10 @@ def mouth_interior(an: Anatomy, skin: Skin) -> Part:
         parts_uv.append(uv)
         base += len(p)
 
-    # Teeth: two curved slabs following the dental arch just behind the lips.
     # behind the lip line's groove (full lips roll the rim forward, the teeth must not follow into the gap)
     front_z = min(float(rim[:, 2].max()) - 0.35, mz - 1.25)
-    for upper in (True, False):
-        radius = 2.35 * hw / 2.5 if upper else 2.2 * hw / 2.5
-        arc_c = np.array([0.0, 0.0, front_z - radius - (0.0 if upper else 0.12)])
-        ang = np.linspace(-1.15, 1.15, 25)
-        if upper:
-            y0, y1 = my - 0.05, my + 0.95
-        else:
-            y0, y1 = my - 0.9, my - 0.08
-        ring_pts = []
-        for rr, yy in ((radius, y0), (radius, y1), (radius - 0.55, y1), (radius - 0.55, y0)):
-            ring_pts.append(
-                np.column_stack(
-                    [arc_c[0] + rr * np.sin(ang), np.full(len(ang), yy), arc_c[2] + rr * np.cos(ang)]
-                )
-            )
-        p = np.vstack(ring_pts)
-        m = len(ang)
-        f = []
-        for s in range(4):
-            a0, a1 = s * m, ((s + 1) % 4) * m
-            i = np.arange(m - 1)
-            f.append(np.column_stack([a0 + i, a1 + i, a1 + i + 1]))
-            f.append(np.column_stack([a0 + i, a1 + i + 1, a0 + i + 1]))
-        # end caps
-        for e in (0, m - 1):
-            f.append(np.array([[e, m + e, 2 * m + e], [e, 2 * m + e, 3 * m + e]]))
-        tooth_centre = np.array([0.0, 0.5 * (y0 + y1), arc_c[2]])
-        ff = np.concatenate(f)
-        # wind so normals leave the slab: compare with the slab's mid-surface, not the arch centre
-        a, b, c = (p[ff[:, k]] for k in range(3))
-        nrm = np.cross(b - a, c - a)
-        cen = (a + b + c) / 3.0
-        horiz = cen - tooth_centre
-        horiz[:, 1] = 0.0
-        rad = np.linalg.norm(horiz, axis=1, keepdims=True)
-        mid = tooth_centre + horiz / np.maximum(rad, 1e-9) * (radius - 0.275)
-        mid[:, 1] = 0.5 * (y0 + y1)
-        out = np.einsum("ij,ij->i", nrm, cen - mid) > 0
-        ff[~out] = ff[~out][:, [0, 2, 1]]
-        add(p, ff, np.tile([[0.75, 0.8]], (len(p), 1)))
-
-    # Tongue: a flattened ellipsoid resting on the floor of the cavity.
-    tl = np.linspace(0.0, np.pi, 11)[1:-1]
-    tlo = np.linspace(0.0, 2.0 * np.pi, 20, endpoint=False)
-    la, lo = np.meshgrid(tl, tlo, indexing="ij")
-    td = np.column_stack(
-        [(np.sin(la) * np.cos(lo)).ravel(), (np.sin(la) * np.sin(lo)).ravel(), np.cos(la).ravel()]
-    )
-    td = np.vstack([[0.0, 0.0, 1.0], td, [0.0, 0.0, -1.0]])
-    tc = np.array([0.0, my - 1.05 * lf, front_z - 2.2])
-    tp = tc + td * np.array([1.65 * hw / 2.5, 0.55, 1.9])
-    trows = 1 + np.arange(len(tl) * len(tlo)).reshape(len(tl), len(tlo))
-    jj = np.arange(len(tlo))
-    jn2 = (jj + 1) % len(tlo)
-    tf = [np.column_stack([np.zeros(len(tlo), int), trows[0, jj], trows[0, jn2]])]
-    for k in range(len(tl) - 1):
-        tf.append(np.column_stack([trows[k, jj], trows[k + 1, jj], trows[k + 1, jn2]]))
-        tf.append(np.column_stack([trows[k, jj], trows[k + 1, jn2], trows[k, jn2]]))
-    tf.append(np.column_stack([trows[-1, jj], np.full(len(tlo), len(tp) - 1), trows[-1, jn2]]))
-    tff = _wind_outward(tp, np.concatenate(tf), tc)
-    add(tp, tff, np.tile([[0.75, 0.25]], (len(tp), 1)))
+    for (p, f), v in zip(dental(an.mouth, hw, lf, front_z), (0.8, 0.8, 0.25), strict=True):
+        add(p, f, np.tile([[0.75, v]], (len(p), 1)))
 
     allp = np.vstack(parts_pos)
     allf = np.vstack(parts_f)

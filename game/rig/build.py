@@ -12,7 +12,7 @@ import numpy as np
 
 from engine.core.errors import MimikaError, UsageError
 from engine.scene.spec import load_landmarks
-from game.rig import standard
+from game.rig import standard, teeth
 from game.rig.locate import (
     Head,
     Progress,
@@ -140,7 +140,8 @@ def rig_head(obj_path: Path, up: str | None, front: str | None, units: str | Non
         ref = template.landmarks
         scale = float(np.linalg.norm(marks["eye_R_outer"] - marks["eye_L_outer"])
                       / np.linalg.norm(ref["eye_R_outer"] - ref["eye_L_outer"]))
-        view = front_view(head, nose_tip(head), scale)
+        origin = nose_tip(head)
+        view = front_view(head, origin, scale)
         progress(f"landmarks read from {landmarks_path.name}")
     else:
         located = locate(head, template, fit.scale, progress)
@@ -151,14 +152,22 @@ def rig_head(obj_path: Path, up: str | None, front: str | None, units: str | Non
                               f"and mouth (match {located.fit:.2f}, a face scores above {FACE_FIT}, or above "
                               f"{FACE_FIT_FEATURES} where both eyes and the mouth are found on it; found: {found})",
                               str(obj_path))
-        marks, scale, view = located.landmarks, located.scale, located.view
+        marks, scale, view, origin = located.landmarks, located.scale, located.view, located.origin
     units = choose_units(scale, units, progress)
     parts = classify(head, marks, scale, skin_parts(head, view))
+    mouth = None
+    if not parts.jaw_rigid:  # no teeth or tongue of its own: the generated head's, behind its lips
+        mouth = teeth.place(marks, head.frame, scale, view, origin)
+        if mouth is not None:
+            parts.draw += teeth.OBJECTS
+            parts.jaw_rigid += teeth.OBJECTS
     progress(f"skin {', '.join(parts.skin)}; eyes {', '.join(sum(parts.eyes.values(), [])) or 'none'}; "
              f"lids also {', '.join(p for p in parts.lids if p not in parts.skin) or '-'}; "
-             f"jaw {', '.join(parts.jaw_rigid) or '-'}")
+             f"jaw {', '.join(parts.jaw_rigid) or '-'}"
+             + (f" (teeth and tongue added, {mouth.shift:.2f} cm behind the lips' usual depth)"
+                if mouth is not None and mouth.shift > 0.005 else " (teeth and tongue added)" if mouth else ""))
     used = head.coords[head.drawn]
     size = float(np.linalg.norm(np.ptp(used, axis=0)))
     return Rig(obj_path, fit.up, fit.front, units, marks, scale, head.frame, parts,
-               camera_distance=TEMPLATE_CAMERA * scale / size)
+               camera_distance=TEMPLATE_CAMERA * scale / size, mouth=mouth)
 

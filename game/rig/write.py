@@ -15,6 +15,8 @@ from engine.core.yamlio import atomic_write_bytes
 from game import DEFAULT_SCENE, ROOT
 from game.rig import standard
 from game.rig.falloffs import fit_falloffs
+from game.rig.teeth import Mouth
+from game.rig.teeth import write as write_teeth
 
 FACS = ROOT / "data" / "facs.yaml"
 
@@ -116,6 +118,12 @@ class Rig:
     parts: Parts
     camera_distance: float
     gains: dict[str, float] = field(default_factory=dict)  # muscle strength factors (game.rig.calibrate)
+    mouth: Mouth | None = None  # teeth and tongue the rig adds to a head without them (game.rig.teeth)
+
+
+def mouth_path(scene_path: Path) -> Path:
+    """Where the teeth a rig adds are written: ``HEAD_mouth.obj`` beside the scene."""
+    return Path(f"{scene_path.with_suffix('')}_mouth.obj")
 
 
 def scene_text(rig: Rig, scene_path: Path, landmarks_path: Path, facs_path: Path) -> tuple[str, list[str]]:
@@ -137,6 +145,7 @@ def scene_text(rig: Rig, scene_path: Path, landmarks_path: Path, facs_path: Path
         "# landmark plus an offset in the OBJ's units; `mimika rig --landmarks` rewrites this file from landmarks.",
         "mesh:",
         f"  obj: {rel(rig.obj)}",
+        *([f"  extra: [{rel(mouth_path(scene_path))}]  # teeth and tongue: the head has none"] if rig.mouth else []),
         f"  up: {rig.up}",
         f"  front: {rig.front}",
         *([f"  units: {rig.units}"] if rig.units else []),
@@ -171,6 +180,8 @@ def write_rig(rig: Rig, scene_path: Path, landmarks_path: Path | None = None) ->
         text = landmarks_yaml(rig.landmarks, rig.obj.name, rig.units or "its units")
         atomic_write_bytes(landmarks_path, text.encode("utf-8"))
         written.append(landmarks_path)
+    if rig.mouth is not None:
+        written += write_teeth(rig.mouth, mouth_path(scene_path), rig.obj.name)
     scene, deformers = scene_text(rig, scene_path, landmarks_path, facs_path)
     library = facs_library(set(deformers))
     header = (f"# The FACS library for {scene_path.name}: data/facs.yaml as `mimika rig` found it, without what this\n"
