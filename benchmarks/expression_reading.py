@@ -123,6 +123,11 @@ head's 0.45 and Lee Perry-Smith's 0.58 (fear 0.34): a trade between the two kind
 at full strength, as the physics has it. Letting the eyeballs and teeth shade the skin too changed the default
 head's and the ICT auto rig's readings by at most 0.01; the skin shades itself only (they move on their own).
 
+The rig then gave the heads without teeth the generated head's (game/rig/teeth.py): Lee Perry-Smith's anger 0.42 ->
+0.56, its surprise 0.64 -> 0.50, the MakeHuman auto rig's anger 0.33 -> 0.24 and surprise 0.85 -> 0.83 (the
+classifier takes a toothless black mouth for surprise); with the lower row's edge on the lip line, as on the
+generated head, an opened jaw bared a grey band of lower teeth and Lee Perry-Smith's surprise read 0.39.
+
 The Lee Perry-Smith scan has its eyes closed and its own neutral shading in the texture, which moves no muscle can
 change. The auto-rigged heads' cameras frame the face closer than the hand scenes' (the rig aims them at the face),
 so their neutral baselines differ.

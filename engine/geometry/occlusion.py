@@ -26,8 +26,9 @@ SIZE = 256  # depth-map side: a texel is 1/256 of the drawn mesh's bounding-box 
 LIFT = 1.5  # map texels a point is moved along its normal before the lookup
 BIAS = 2.0  # map texels of depth a surface may lie behind the map and still count as seen
 # the occluders are the mesh clustered in cells of this fraction of its bounding box's diagonal, as the shadow
-# casters are (engine.geometry.shadow.casters): 29k of the bundled head's 68k triangles, 2.1 s instead of 3.3,
-# occlusion within 0.11 of the full mesh's at the 99th percentile (0.006 on average)
+# casters are (engine.geometry.shadow.casters): of the bundled head's 68k triangles 29k, 2.1 s instead of 3.3,
+# occlusion within 0.11 of the full mesh's at the 99th percentile (0.006 on average). Its skin alone, as the
+# renderer bakes it (mesh_occlusion): 1.4 s; ICT-FaceKit's 1.0 s, MakeHuman's 0.5 s, once per mesh
 CELL = 1.0 / 150.0
 
 
