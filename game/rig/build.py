@@ -161,11 +161,11 @@ def rig_head(obj_path: Path, up: str | None, front: str | None, units: str | Non
         if mouth is not None:
             parts.draw += teeth.OBJECTS
             parts.jaw_rigid += teeth.OBJECTS
+    added = "" if mouth is None else " (teeth and tongue added" + (
+        f", {mouth.shift:.2f} cm further back to clear the lips)" if mouth.shift > 0.005 else ")")
     progress(f"skin {', '.join(parts.skin)}; eyes {', '.join(sum(parts.eyes.values(), [])) or 'none'}; "
              f"lids also {', '.join(p for p in parts.lids if p not in parts.skin) or '-'}; "
-             f"jaw {', '.join(parts.jaw_rigid) or '-'}"
-             + (f" (teeth and tongue added, {mouth.shift:.2f} cm behind the lips' usual depth)"
-                if mouth is not None and mouth.shift > 0.005 else " (teeth and tongue added)" if mouth else ""))
+             f"jaw {', '.join(parts.jaw_rigid) or '-'}{added}")
     used = head.coords[head.drawn]
     size = float(np.linalg.norm(np.ptp(used, axis=0)))
     return Rig(obj_path, fit.up, fit.front, units, marks, scale, head.frame, parts,

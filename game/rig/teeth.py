@@ -60,9 +60,8 @@ def place(marks: dict[str, Any], frame: np.ndarray, scale: float, view: HeightMa
     depth = np.where(np.isfinite(view.depth), view.depth, np.nanmin(view.depth, initial=0.0) - 100.0)
     closed = ndimage.grey_closing(depth, size=(size, size))  # fills pits narrower than SLIT: the front stays
     skin = view.sample(points[:, :2], np.where(np.isfinite(view.depth), closed, np.nan))
-    over = points[:, 2] - (skin - CLEARANCE)
-    shift = float(np.nanmax(over, initial=0.0)) if np.isfinite(over).any() else 0.0
-    shift = max(shift, 0.0)
+    over = points[:, 2] - (skin - CLEARANCE)  # NaN where no skin is in front of them
+    shift = float(np.max(over[np.isfinite(over)], initial=0.0))
     if shift > MAX_SHIFT:
         return None
     pieces = []
