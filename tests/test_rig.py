@@ -359,3 +359,18 @@ def test_a_half_space_is_mirrored_scaled_and_turned_with_the_muscle():
     assert out["point"] == {"at": "glabella", "offset": [0.0, -0.1, 0.0]}
     assert out["keep"] == "+x" and out["blend"] == pytest.approx(0.6)
     assert standard.fmt(out) == "{point: {at: glabella, offset: [0, -0.1, 0]}, keep: +x, blend: 0.6}"
+
+
+def test_a_head_whose_file_name_yaml_would_misread_rigs(tmp_path):
+    """A comma, a colon or a '#' in the head's name: the scene quotes its paths, so it checks and renders."""
+    import shutil
+
+    head = ROOT / "data" / "head"
+    obj = tmp_path / "my head, v2: #1.obj"
+    shutil.copy(head / "head.obj", obj)
+    result = mimika("rig", str(obj), "--landmarks", str(head / "landmarks.yaml"), "--quiet", cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    scene = obj.with_suffix(".yaml")
+    assert yaml.safe_load(scene.read_text())["mesh"]["obj"] == obj.name
+    check = mimika("check", str(scene), cwd=tmp_path)
+    assert check.returncode == 0, check.stderr

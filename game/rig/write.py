@@ -3,7 +3,9 @@ can read and edit (``mimika rig --landmarks FILE`` rebuilds the scene from corre
 
 from __future__ import annotations
 
+import json
 import os
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -136,7 +138,10 @@ def scene_text(rig: Rig, scene_path: Path, landmarks_path: Path, facs_path: Path
     base = scene_path.parent
 
     def rel(path: Path) -> str:
-        return Path(os.path.relpath(path.resolve(), base.resolve())).as_posix()
+        """The path relative to the scene, quoted where YAML would read it otherwise ("my head, v2.obj")."""
+        text = Path(os.path.relpath(path.resolve(), base.resolve())).as_posix()
+        plain = re.fullmatch(r"[A-Za-z0-9_./\-]+", text) is not None and not text.startswith("-")
+        return text if plain else json.dumps(text)  # a JSON string is a YAML one
 
     thesis_zones = zones(rig.scale, rig.frame)
     target = standard.frame_vector([0.0, -1.5, -8.0], rig.scale, rig.frame)
