@@ -122,6 +122,11 @@ with it (the artist's 0.603 and 0.614). At 0.6 of its strength the ICT auto rig'
 head's 0.45 and Lee Perry-Smith's 0.58 (fear 0.34): a trade between the two kinds of head, not a fix, so it stays
 at full strength, as the physics has it. Letting the eyeballs and teeth shade the skin too changed the default
 head's and the ICT auto rig's readings by at most 0.01; the skin shades itself only (they move on their own).
+Where the surprise is lost: with the occlusion kept only below the nose (the lowest 60 % of the skin's height)
+the ICT auto rig's surprise read 0.40 and the default head's 0.42, kept only above it 0.60 and 0.51 (sadness 0.72
+and 0.84 below, 0.66 and 0.78 above): the darker inner lips and mouth folds of a head with a mouth of its own
+cost its surprise, as they gain it on a head without one. Left as it is (the physics, and the mean), worth a
+later look.
 
 The rig then gave the heads without teeth the generated head's (game/rig/teeth.py): Lee Perry-Smith's anger 0.42 ->
 0.56, its surprise 0.64 -> 0.50, the MakeHuman auto rig's anger 0.33 -> 0.24 and surprise 0.85 -> 0.83 (the
