@@ -122,7 +122,7 @@ with it (the artist's 0.603 and 0.614). At 0.6 of its strength the ICT auto rig'
 head's 0.45 and Lee Perry-Smith's 0.58 (fear 0.34): a trade between the two kinds of head, not a fix, so it stays
 at full strength, as the physics has it. Letting the eyeballs and teeth shade the skin too changed the default
 head's and the ICT auto rig's readings by at most 0.01; the skin shades itself only (they move on their own).
-Where the surprise is lost: with the occlusion kept only below the nose (the lowest 60 % of the skin's height)
+Where the surprise is lost: with the occlusion kept only below the nose (under 60 % of the skin's vertices by height)
 the ICT auto rig's surprise read 0.40 and the default head's 0.42, kept only above it 0.60 and 0.51 (sadness 0.72
 and 0.84 below, 0.66 and 0.78 above): the darker inner lips and mouth folds of a head with a mouth of its own
 cost its surprise, as they gain it on a head without one. Left as it is (the physics, and the mean), worth a
