@@ -19,9 +19,8 @@ import numpy as np
 
 from benchmarks.harness import rig_head
 from benchmarks.ict_fidelity import COSINE_GOAL, DELTAS, PAIRS, RATIO_GOAL, Fields, cosine
-from engine.geometry.mesh import nearest
 from engine.scene.build import load_scene
-from game.rig.calibrate import POINTS
+from game.rig.calibrate import landmark_rows
 
 ROOT = Path(__file__).resolve().parents[1]
 SHARED = ROOT.parent / "shared" / "data"
@@ -29,21 +28,15 @@ SCENES = ROOT / "tests" / "scenes"
 ICT_OBJ = SHARED / "ict_facekit" / "generic_neutral_mesh.obj"
 
 
-def eye_distance(points: dict[str, np.ndarray]) -> float:
-    return float(np.linalg.norm(points["eye_R_outer"] - points["eye_L_outer"]))
-
-
 class Head:
     """A scene's AU displacements at its landmarks, in its scene frame, per outer-eye-corner distance."""
 
     def __init__(self, path: Path):
         self.fields = Fields(load_scene(path))
-        spec, mesh = self.fields.scene.spec, self.fields.scene.mesh
-        marks = {k: np.asarray(v, dtype=np.float64) for k, v in spec.landmarks.items() if isinstance(v, tuple)}
-        self.eye = eye_distance(marks)
-        skin = mesh.positions_of(spec.select if spec.select is not None else list(mesh.part_positions))
-        self.names = [n for n in POINTS if n in marks]
-        self.rows = skin[nearest(mesh.rest[skin], np.array([marks[n] for n in self.names]))]
+        found = landmark_rows(self.fields.scene)
+        if found is None:
+            raise ValueError(f"{path.name} names no outer eye corners or face landmarks")
+        self.names, self.rows, self.eye = found
 
     def __call__(self, terms: dict[str, float]) -> np.ndarray:
         frame = self.fields.scene.mesh.frame

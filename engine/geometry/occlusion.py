@@ -19,17 +19,16 @@ import numpy as np
 
 from engine.core.cache import cached, key_of, source_digest
 from engine.geometry import shadow
-from engine.geometry.shadow import casters, depth_map, light_matrix, to_map
+from engine.geometry.shadow import CASTER_CELL, casters, depth_map, light_matrix, lit
 
 DIRECTIONS = 64  # enough that a mouth, a nostril and an ear read; each costs one depth map (~10 ms per 10k triangles)
 SIZE = 256  # depth-map side: a texel is 1/256 of the drawn mesh's bounding-box diagonal (1.6 mm on a 41 cm one)
 LIFT = 1.5  # map texels a point is moved along its normal before the lookup
 BIAS = 2.0  # map texels of depth a surface may lie behind the map and still count as seen
-# the occluders are the mesh clustered in cells of this fraction of its bounding box's diagonal, as the shadow
-# casters are (engine.geometry.shadow.casters): of the bundled head's 68k triangles 29k, 2.1 s instead of 3.3,
-# occlusion within 0.11 of the full mesh's at the 99th percentile (0.006 on average). Its skin alone, as the
-# renderer bakes it (mesh_occlusion): 1.4 s; ICT-FaceKit's 1.0 s, MakeHuman's 0.5 s, once per mesh
-CELL = 1.0 / 150.0
+# The occluders are the mesh clustered as the shadow casters are (engine.geometry.shadow.casters, CASTER_CELL of
+# the bounding box's diagonal): of the bundled head's 68k triangles 29k, 2.1 s instead of 3.3, occlusion within
+# 0.11 of the full mesh's at the 99th percentile (0.006 on average). Its skin alone, as the renderer bakes it
+# (mesh_occlusion): 1.4 s; ICT-FaceKit's 1.0 s, MakeHuman's 0.5 s, once per mesh.
 
 
 def sphere_directions(count: int) -> np.ndarray:
@@ -53,7 +52,7 @@ def ambient_occlusion(positions: np.ndarray, triangles: np.ndarray, normals: np.
     drawn = positions[np.unique(triangles)]
     lo, hi = drawn.min(axis=0), drawn.max(axis=0)
     radius = max(0.5 * float(np.linalg.norm(hi - lo)), 1e-12)
-    occluders = casters(positions, triangles, CELL * 2.0 * radius)
+    occluders = casters(positions, triangles, CASTER_CELL * 2.0 * radius)
     texel = 2.0 * radius / size
     p, n = positions[points], np.asarray(normals, dtype=np.float64)[points]
     # both sides of the surface: a mesh's winding (and so its normals) may face into the head, as ICT-FaceKit's
@@ -66,10 +65,8 @@ def ambient_occlusion(positions: np.ndarray, triangles: np.ndarray, normals: np.
         for side, sign in enumerate((1.0, -1.0)):
             weight = sign * (n @ d)
             up = weight > 0.0
-            w = to_map(p[up] + (sign * LIFT * texel) * n[up], matrix)
-            col = np.clip(np.floor(w[:, 0] * size).astype(np.int64), 0, size - 1)
-            row = np.clip(np.floor(w[:, 1] * size).astype(np.int64), 0, size - 1)
-            visible = w[:, 2] - BIAS / size <= depth[row, col]  # a texel of depth is 1/size of the map's range
+            # (a texel of depth is 1/size of the map's range)
+            visible = lit(p[up] + (sign * LIFT * texel) * n[up], depth, matrix, BIAS / size)
             seen[side, up] += weight[up] * visible
             total[side, up] += weight[up]
     with np.errstate(invalid="ignore", divide="ignore"):

@@ -38,6 +38,12 @@ def to_map(points: np.ndarray, matrix: np.ndarray) -> np.ndarray:
 FACTOR, UNITS = 1.5, 2.0
 
 
+# the casters' grid cell as a fraction of the mesh's size (its drawn bounding box's diagonal): 2.7 mm on a 40 cm
+# head, 0.39 of the default head's 68k triangles, shadows as drawn with all of them to a few pixels; the ambient
+# occlusion's occluders are clustered alike (engine/geometry/occlusion.py)
+CASTER_CELL = 1.0 / 150.0
+
+
 def casters(rest: np.ndarray, indices: np.ndarray, cell: float) -> np.ndarray:
     """(T, 3) triangles (render vertices) that cast the shadows: the mesh's own ``indices`` (flat) clustered in a
     grid of ``cell`` at rest, each cluster drawn through one of its vertices (so the simplified surface deforms
@@ -114,4 +120,4 @@ def lit(points: np.ndarray, depth: np.ndarray, matrix: np.ndarray, bias: float) 
     return ~inside | (w[:, 2] - bias <= depth[row, col])
 
 
-__all__ = ["FACTOR", "UNITS", "casters", "light_matrix", "to_map", "depth_map", "lit"]
+__all__ = ["CASTER_CELL", "FACTOR", "UNITS", "casters", "light_matrix", "to_map", "depth_map", "lit"]

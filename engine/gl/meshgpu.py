@@ -210,9 +210,8 @@ class GpuMesh:
 
     def set_occlusion(self, per_position: np.ndarray) -> None:
         """Upload the ambient occlusion of each mesh position (engine.geometry.occlusion) to its render vertices."""
-        data = np.ascontiguousarray(np.asarray(per_position, dtype=np.float32)[self.mesh.vertex_pos])
-        self._arrays["a_occlusion"] = (data, 1)
-        upload(self._buffers["a_occlusion"], data)
+        upload(self._buffers["a_occlusion"],
+               np.ascontiguousarray(np.asarray(per_position, dtype=np.float32)[self.mesh.vertex_pos]))
 
     def bind_rest(self, location: int) -> None:
         """The rest positions as attribute ``location`` of the bound vertex array."""

@@ -15,7 +15,7 @@ from engine.deform.strain import FAMILIES, Wrinkles, skin_origin
 from engine.geometry.mesh import MeshData
 from engine.geometry.objfile import Material
 from engine.geometry.occlusion import mesh_occlusion
-from engine.geometry.shadow import casters
+from engine.geometry.shadow import CASTER_CELL, casters
 from engine.gl.framebuffer import screen_rect
 from engine.gl.lights import DEFAULT_LIGHTS, LightRig
 from engine.gl.meshgpu import GpuMesh, _buffer, _gen, upload
@@ -24,9 +24,6 @@ from engine.gl.shadow import BIAS, ShadowMap, shadow_size
 
 INFLUENCE_UNIT, DIFFUSE_UNIT, NORMAL_UNIT, FANS_UNIT, DEFORMED_UNIT, SHADOW_UNIT = 0, 1, 2, 3, 4, 5
 WIRE_COLOUR = (0.1, 0.12, 0.14, 1.0)
-# the shadow casters' grid cell, in head sizes (engine/geometry/shadow.py casters): 2.7 mm on a 40 cm head, 0.39 of
-# the default head's 68k triangles, shadows as drawn with all of them to a few pixels
-CASTER_CELL = 1.0 / 150.0
 OCCLUSION = 1.0  # the editor's: ambient occlusion at full strength (Renderer.occlusion; datasets draw none by default)
 MATERIALS_BINDING = 3  # uniform buffer binding point of the material table (0 is pyglet's WindowBlock: the 2D HUD)
 ZONE_COLOURS = [(0.95, 0.35, 0.25), (0.25, 0.75, 0.95), (0.35, 0.9, 0.35), (0.95, 0.8, 0.2), (0.8, 0.4, 0.95),

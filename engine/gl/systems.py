@@ -95,7 +95,7 @@ def add_gl_systems(app: App, programs: ProgramCache | None = None) -> Renderer:
     scene = app.get(SceneState).scene
     known = len(scene.warnings)
     spec = scene.spec
-    skin = scene.mesh.positions_of(spec.select if spec.select is not None else list(scene.mesh.part_positions))
+    skin = scene.mesh.positions_of(scene.context.default_objects)  # mesh.select, resolved when the scene was built
     renderer = Renderer(scene.mesh, scene.warnings, double_sided=spec.double_sided,
                         cache=cache_beside(spec.path), wrinkles=spec.wrinkles, programs=programs, receivers=skin)
     for warning in scene.warnings[known:]:  # textures that exist but cannot be read: say so, on stderr and HUD

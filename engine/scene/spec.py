@@ -175,6 +175,17 @@ def resolve_path(base: Path, name: str, file: str, line: int | None, what: str) 
         raise SceneError(f"{what} path '{name[:80]}' cannot be used: {exc}", file, line) from None
 
 
+def _obj_file(base: Path, name: str, file: str, line: int, key: str) -> Path:
+    """An OBJ named under ``mesh`` (``obj``, ``extra``), resolved and found: checked here, not only when the mesh
+    is loaded, so it is reported in file order."""
+    found = resolve_path(base, name, file, line, f"'{key}'")
+    if not is_file(found):
+        problem = "is a folder, not a file" if is_file(found, folder=True) else "not found"
+        what = "OBJ" if key == "obj" else f"'{key}' OBJ"
+        raise SceneError(f"{what} file '{found}' {problem}", file, line)
+    return found
+
+
 def load_landmarks(path: Path, scene_file: str, line: int) -> dict[str, Any]:
     if not is_file(path):
         raise SceneError(f"landmarks file '{path}' not found", scene_file, line)
@@ -281,21 +292,12 @@ def load_scene_spec(path: Path | str, reserved_keys: dict[str, str] | None = Non
                            mesh_node.line_of("front"))
     with ctx.attempt():
         if isinstance(mesh_node, LineDict) and isinstance(mesh_node.get("obj"), str) and mesh_node["obj"].strip():
-            line = mesh_node.line_of("obj")
-            obj_path = resolve_path(path.parent, mesh_node["obj"], file, line, "'obj'")
-            if not is_file(obj_path):  # here, not only when the mesh is loaded, so it is reported in file order
-                problem = "is a folder, not a file" if is_file(obj_path, folder=True) else "not found"
-                raise SceneError(f"OBJ file '{obj_path}' {problem}", file, line)
+            obj_path = _obj_file(path.parent, mesh_node["obj"], file, mesh_node.line_of("obj"), "obj")
     extra_paths: list[Path] = []
     with ctx.attempt():
         if isinstance(mesh_node, LineDict) and isinstance(mesh_node.get("extra"), list):
-            line = mesh_node.line_of("extra")
-            for name in mesh_node["extra"]:
-                extra = resolve_path(path.parent, str(name), file, line, "'extra'")
-                if not is_file(extra):
-                    problem = "is a folder, not a file" if is_file(extra, folder=True) else "not found"
-                    raise SceneError(f"'extra' OBJ file '{extra}' {problem}", file, line)
-                extra_paths.append(extra)
+            extra_paths = [_obj_file(path.parent, str(name), file, mesh_node.line_of("extra"), "extra")
+                           for name in mesh_node["extra"]]
     landmarks: dict[str, Any] = {}
     if top["landmarks"] is not None:
         line = doc.line_of("landmarks")

@@ -79,19 +79,27 @@ MOTION: dict[str, dict[str, tuple[float, float, float]]] = {
 }
 
 
+def landmark_rows(scene: Scene) -> tuple[list[str], np.ndarray, float] | None:
+    """The ``POINTS`` the scene names, the skin position nearest each, and its outer-eye-corner distance (mesh
+    units); None without the outer eye corners or any of the points."""
+    spec, mesh = scene.spec, scene.mesh
+    marks = {k: np.asarray(v, dtype=np.float64) for k, v in spec.landmarks.items() if isinstance(v, tuple)}
+    names = [n for n in POINTS if n in marks]
+    if "eye_R_outer" not in marks or "eye_L_outer" not in marks or not names:
+        return None
+    skin = mesh.positions_of(scene.context.default_objects)  # mesh.select, as the scene resolved it
+    rows = skin[nearest(mesh.rest[skin], np.array([marks[n] for n in names]))]
+    return names, rows, float(np.linalg.norm(marks["eye_R_outer"] - marks["eye_L_outer"]))
+
+
 def motions(scene: Scene) -> dict[str, dict[str, np.ndarray]]:
     """Each displacement deformer's motion at contraction 1 at the skin vertex nearest each of ``POINTS`` the
     scene names, in its scene frame, per outer-eye-corner distance; empty without the outer eye corners."""
+    found = landmark_rows(scene)
+    if found is None:
+        return {}
+    names, rows, eye = found
     spec, mesh = scene.spec, scene.mesh
-    marks = {k: np.asarray(v, dtype=np.float64) for k, v in spec.landmarks.items() if isinstance(v, tuple)}
-    if "eye_R_outer" not in marks or "eye_L_outer" not in marks:
-        return {}
-    eye = float(np.linalg.norm(marks["eye_R_outer"] - marks["eye_L_outer"]))
-    skin = mesh.positions_of(spec.select if spec.select is not None else list(mesh.part_positions))
-    names = [n for n in POINTS if n in marks]
-    if not names:
-        return {}
-    rows = skin[nearest(mesh.rest[skin], np.array([marks[n] for n in names]))]
     out = {}
     for d, basis in zip(spec.deformers, scene.bases, strict=True):
         if basis is None or basis.kind == ROTATE or basis.delta is None or basis.count == 0:
