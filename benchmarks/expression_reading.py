@@ -126,7 +126,22 @@ Where the surprise is lost: with the occlusion kept only below the nose (under 6
 the ICT auto rig's surprise read 0.40 and the default head's 0.42, kept only above it 0.60 and 0.51 (sadness 0.72
 and 0.84 below, 0.66 and 0.78 above): the darker inner lips and mouth folds of a head with a mouth of its own
 cost its surprise, as they gain it on a head without one. Left as it is (the physics, and the mean), worth a
-later look.
+later look. Baking the occlusion at the drawn face itself (the surprise, as the artist's baked faces get it) read
+0.44 on the ICT auto rig, as the rest's 0.43: it is not the rest pose's occlusion in the opened lips.
+
+Three presets were then re-tuned on every head at once, with the artist's shapes driven by the same recipe (the
+rows above; docs/images/expressions_vs_arkit.png): surprise opens the jaw fully (AU26 1.0, AU25 0.3, AU18 0.5; was
+0.6 / 0.2 / 0.3), as ICT's `jawOpen` at 1: the artist's 0.73 -> 0.94, ours 0.40-0.97 -> 0.60-0.99 (the default head
+0.40 -> 0.79, ICT's hand rig 0.60 -> 0.86). Anger pulls the corners down against the raised upper lip (AU15 0.8)
+and sneers at full strength (AU9 1.0, was 0.8): the MakeHuman auto rig's raised corners had read as a smile (happy
+0.68); it reads anger 0.24 -> 0.66, the default head 0.82 -> 0.88, ICT's hand and auto rigs 0.84 / 0.88 -> 0.93 /
+0.97, the artist's 1.00 as before (AU15 0.4 / 0.6 / 0.8 read 0.45 / 0.58 / 0.70 on MakeHuman's auto rig, the scan
+0.49 / 0.48 / 0.49, at AU9 0.8). Fear opens the jaw a little more (AU26 0.5, was 0.15): the MakeHuman auto rig 0.48
+-> 0.73, the default head 0.28 -> 0.41, the scan 0.47 -> 0.61, ICT's rigs and the artist's as before (0.15-0.28,
+read neutral). Disgust, tried with the sneer and the upper lip at full strength, the corners down and the lids
+tightened, reads as anger on every head, the artist's too (disgust at most 0.19): the classifier's disgust class is
+its rarest in training. Over the six expressions with a class, ours read 0.542 before and 0.604 after (the artist's
+0.615 and 0.648).
 
 The rig then gave the heads without teeth the generated head's (game/rig/teeth.py): Lee Perry-Smith's anger 0.42 ->
 0.56, its surprise 0.64 -> 0.50, the MakeHuman auto rig's anger 0.33 -> 0.24 and surprise 0.85 -> 0.83 (the

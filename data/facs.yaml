@@ -151,12 +151,15 @@ action_units:
 # lower lip from sagging into a grimace. Anger is EMFACS' 4+5+7+10+23+25 (the brows down and together, the lids
 # tightened, the upper lip raised off the teeth by tightened lips, with a sneer): the pressed-lip prototype
 # (4+5+7+17+23+24) read as anger 0.51 on the artist's shapes and 0.05-0.17 on the default, MakeHuman-auto and Lee
-# Perry-Smith heads; this one reads 1.00 on the artist's and 0.35-0.95 on ours (docs/expression-reading.md).
+# Perry-Smith heads; this one read 1.00 on the artist's and 0.35-0.95 on ours (docs/expression-reading.md).
 # Sadness' brows and lids are a little heavier (AU4 0.6, AU41 0.4) and its chin raised more (AU17 0.5).
+# Anger's corners are pulled down against the raised upper lip (AU15 0.8), with the full sneer (AU9 1.0): on some
+# heads the raised corners read as a smile (MakeHuman's auto rig: anger 0.24, now 0.66). Surprise drops the jaw
+# fully (AU26 1.0, as ICT's jawOpen at 1) and fear half way (AU26 0.5): both read more often on every head.
 expressions:
-  surprise: {AU1: 1.0, AU2: 1.0, AU5: 1.0, AU26: 0.6, AU25: 0.2, AU18: 0.3}
-  fear: {AU1: 1.0, AU2: 0.5, AU4: 0.3, AU5: 1.0, AU20: 1.0, AU25: 0.6, AU26: 0.15, AU15: 0.2}
-  anger: {AU4: 1.4, AU7: 1.0, AU5: 0.3, AU9: 0.8, AU10: 0.8, AU23: 0.6, AU25: 0.4, AU16: 0.3}
+  surprise: {AU1: 1.0, AU2: 1.0, AU5: 1.0, AU26: 1.0, AU25: 0.3, AU18: 0.5}
+  fear: {AU1: 1.0, AU2: 0.5, AU4: 0.3, AU5: 1.0, AU20: 1.0, AU25: 0.6, AU26: 0.5, AU15: 0.2}
+  anger: {AU4: 1.4, AU7: 1.0, AU5: 0.3, AU9: 1.0, AU10: 0.8, AU23: 0.6, AU25: 0.4, AU16: 0.3, AU15: 0.8}
   joy: {AU6: 1.0, AU12: 1.0, AU10: 0.25, AU25: 0.3}
   sadness: {AU1: 1.0, AU4: 0.6, AU15: 1.0, AU17: 0.5, AU16: 0.2, AU20: 0.2, AU41: 0.4}
   disgust: {AU9: 0.6, AU10: 0.5, AU10R: 0.3, AU4: 0.4, AU15: 0.4, AU16: 0.5, AU25: 0.5, AU26: 0.1}
