@@ -64,29 +64,54 @@ def eyeball(centre: Array, radius: float, name: str, n_lat: int = 24, n_lon: int
     return Part(name, pos, f, uv, f.copy(), vertex_normals(pos, f))
 
 
+# Tooth widths in cm from the midline back (central and lateral incisor, canine, two premolars; adult means), the
+# upper row's and the lower's. Each row's teeth are scaled together to fill its arch.
+UPPER_TEETH = (0.86, 0.66, 0.76, 0.70, 0.66)
+LOWER_TEETH = (0.53, 0.59, 0.69, 0.70, 0.71)
+TOOTH_ROUND = 0.09  # cm the biting edge rises (falls, below) at a tooth's sides: rounded corners, a notch between
+TOOTH_BULGE = 0.04  # cm a tooth's front bulges out between the grooves that part it from its neighbours
+TOOTH_SAMPLES = 6  # arch points per tooth
+
+
+def _row_profile(widths: Array, span: float) -> tuple[Array, Array, Array]:
+    """Arch angles across a row of teeth (midline outward on both sides, scaled to fill ``span`` radians either
+    side), and at each the front's bulge and the biting edge's rounding, both 0-1: 1 at a tooth's middle and 0 at
+    its sides for the bulge, 0 at its middle and 1 at its sides for the rounding."""
+    bounds = np.concatenate([[0.0], np.cumsum(widths)]) * (span / widths.sum())
+    bounds = np.concatenate([-bounds[:0:-1], bounds])
+    t = np.linspace(0.0, 1.0, TOOTH_SAMPLES, endpoint=False)
+    ang = np.concatenate([a0 + (a1 - a0) * t for a0, a1 in zip(bounds[:-1], bounds[1:], strict=True)]
+                         + [bounds[-1:]])
+    local = np.concatenate([t] * (len(bounds) - 1) + [[1.0]])
+    return ang, np.sin(np.pi * local), 1.0 - np.sqrt(np.clip(1.0 - (2.0 * local - 1.0) ** 2, 0.0, 1.0))
+
+
 def dental(mouth: Array, hw: float, lf: float, front_z: float, lower_top: float = 0.08) -> list[tuple[Array, Array]]:
-    """The upper and lower teeth rows (two curved slabs following the dental arch) and the tongue (a flattened
-    ellipsoid on the cavity's floor), each (positions, faces wound outward), in a head frame of centimetres (x
-    right, y up, z front): ``mouth`` the mouth's centre on the lip line, ``hw`` its half width, ``lf`` the lower
-    face's height factor, ``front_z`` the depth of the teeth's front, ``lower_top`` how far below the lip line
-    the lower row's edge lies. The generated head's mouth holds them, and `mimika rig` gives them to a head that
-    has none (game/rig/teeth.py)."""
+    """The upper and lower teeth rows (curved slabs along the dental arch, their fronts and biting edges shaped
+    into incisors, canines and premolars) and the tongue (a flattened ellipsoid on the cavity's floor), each
+    (positions, faces wound outward), in a head frame of centimetres (x right, y up, z front): ``mouth`` the
+    mouth's centre on the lip line, ``hw`` its half width, ``lf`` the lower face's height factor, ``front_z`` the
+    depth of the teeth's front, ``lower_top`` how far below the lip line the lower row's edge lies. The generated
+    head's mouth holds them, and `mimika rig` gives them to a head that has none (game/rig/teeth.py)."""
     _, my, _ = mouth
     out = []
     for upper in (True, False):
         radius = 2.35 * hw / 2.5 if upper else 2.2 * hw / 2.5
         arc_c = np.array([0.0, 0.0, front_z - radius - (0.0 if upper else 0.12)])
-        ang = np.linspace(-1.15, 1.15, 25)
+        ang, bulge, rounding = _row_profile(np.array(UPPER_TEETH if upper else LOWER_TEETH), 1.15)
         if upper:
             y0, y1 = my - 0.05, my + 0.95
+            bite = y0 + TOOTH_ROUND * rounding
         else:
             y0, y1 = my - 0.9, my - lower_top
+            bite = y1 - TOOTH_ROUND * rounding
+        front = radius + TOOTH_BULGE * bulge
+        low, high = (bite, y1) if upper else (y0, bite)  # the biting edge is the bottom of the upper row
         ring_pts = []
-        for rr, yy in ((radius, y0), (radius, y1), (radius - 0.55, y1), (radius - 0.55, y0)):
+        for rr, yy in ((front, low), (front, high), (radius - 0.55, high), (radius - 0.55, low)):
             ring_pts.append(
-                np.column_stack(
-                    [arc_c[0] + rr * np.sin(ang), np.full(len(ang), yy), arc_c[2] + rr * np.cos(ang)]
-                )
+                np.column_stack([arc_c[0] + rr * np.sin(ang), np.broadcast_to(yy, ang.shape),
+                                 arc_c[2] + rr * np.cos(ang)])
             )
         p = np.vstack(ring_pts)
         m = len(ang)
