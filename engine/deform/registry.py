@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import importlib
 import pkgutil
+import threading
 import traceback
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
@@ -126,6 +127,7 @@ REGISTRY: dict[str, DeformerType] = {}
 LOAD_ERRORS: list[str] = []  # deformer plugins that could not be loaded, for messages and `mimika check`
 PLUGIN_KINDS: dict[str, str] = {}  # kind name -> the entry point that added it
 _loaded: set[str] = set()
+_LOCK = threading.RLock()
 
 
 def register(kind: DeformerType) -> DeformerType:
@@ -160,23 +162,24 @@ def load_kinds(packages: Iterable[str], entry_points: bool = True) -> None:
 
     A broken deformer package is reported (stderr and ``LOAD_ERRORS``) and left out; the rest keeps working.
     """
-    for package in packages:
-        if package in _loaded:
-            continue
-        _loaded.add(package)
-        module = importlib.import_module(package)
-        for info in sorted(pkgutil.iter_modules(module.__path__), key=lambda m: m.name):
-            importlib.import_module(f"{package}.{info.name}")
-    if not entry_points or ENTRY_POINT_GROUP in _loaded:
-        return
-    _loaded.add(ENTRY_POINT_GROUP)
-    for ep in entrypoints.entry_points(ENTRY_POINT_GROUP):  # read once per process
-        try:
-            for kind in _plugin_kinds(ep.load()):
-                register(kind)
-                PLUGIN_KINDS[kind.name] = f"{ep.name} ({ep.value})"
-        except Exception as exc:  # a broken package must not take every scene down with it
-            message = f"deformer plugin '{ep.name}' ({ep.value}) not loaded: {type(exc).__name__}: {exc}"
-            LOAD_ERRORS.append(message)
-            log.warning(message)
-            log.debug("".join(traceback.format_exception(exc)))
+    with _LOCK:  # a package is marked loaded before its modules are: another thread must wait, not read a part
+        for package in packages:
+            if package in _loaded:
+                continue
+            _loaded.add(package)
+            module = importlib.import_module(package)
+            for info in sorted(pkgutil.iter_modules(module.__path__), key=lambda m: m.name):
+                importlib.import_module(f"{package}.{info.name}")
+        if not entry_points or ENTRY_POINT_GROUP in _loaded:
+            return
+        _loaded.add(ENTRY_POINT_GROUP)
+        for ep in entrypoints.entry_points(ENTRY_POINT_GROUP):  # read once per process
+            try:
+                for kind in _plugin_kinds(ep.load()):
+                    register(kind)
+                    PLUGIN_KINDS[kind.name] = f"{ep.name} ({ep.value})"
+            except Exception as exc:  # a broken package must not take every scene down with it
+                message = f"deformer plugin '{ep.name}' ({ep.value}) not loaded: {type(exc).__name__}: {exc}"
+                LOAD_ERRORS.append(message)
+                log.warning(message)
+                log.debug("".join(traceback.format_exception(exc)))
