@@ -8,6 +8,11 @@ mesh:
   units: cm
   draw: [skin, eye_L, eye_R, mouth, ear_L, ear_R]
   select: [skin]
+  follow: [mouth]  # the sack's rim lies on the lips' inner margin: it moves with them
+  materials:
+    # the sack, teeth and tongue move with the jaw: their occlusion is not baked; the sack's walls, seen from
+    # behind at the corners of a mouth stretched open (fear), are drawn from both sides
+    mouth: {occlusion: 0.4, double_sided: true}
 landmarks: head/landmarks.yaml
 camera:
   distance: 1.45

@@ -109,7 +109,9 @@ def test_interrupted_dataset_keeps_whole_images_and_resumes(tmp_path):
     args = [sys.executable, "-m", "game", "dataset", "--out", str(out), "--size", "48x48", "--samples", "0",
             "--count", "200", "--quiet"]
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
-    proc = subprocess.Popen(args, cwd=ROOT, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    # a shell's background job (`pytest … &`) ignores SIGINT, and a child would inherit that: Ctrl-C as at a prompt
+    proc = subprocess.Popen(args, cwd=ROOT, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     deadline = time.time() + 60
     while time.time() < deadline and len(list((out / "images").glob("*.png"))) < 3:
         time.sleep(0.1)

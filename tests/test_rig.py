@@ -15,6 +15,7 @@ import trimesh
 import yaml
 from PIL import Image
 
+from game.rig.write import INSIDE_OCCLUSION
 from tests.conftest import ROOT
 
 SHARED = ROOT.parent / "shared" / "data"
@@ -153,11 +154,17 @@ def test_a_head_without_teeth_gets_them_behind_its_lips(rigged, name, tmp_path):
     assert data["mesh"]["draw"][-2:] == pieces and not set(pieces) & set(data["mesh"]["select"])
     assert [m["rigid"] for m in data["muscles"] if "rigid" in m] == [pieces]
     assert "extra" not in yaml.safe_load(rigged["ict"].read_text())["mesh"], "ICT-FaceKit has teeth of its own"
-    text = scene.read_text()
-    bare = scene.with_name(f"{name}_bare.yaml")
-    bare.write_text(text.replace(", mimika_teeth, mimika_tongue]", "]").replace(
-        "    rigid: [mimika_teeth, mimika_tongue]\n", "").replace(
-        f"  extra: [{name}_mouth.obj]  # teeth and tongue: the head has none\n", ""))
+    assert all(data["mesh"]["materials"][p] == {"occlusion": INSIDE_OCCLUSION} for p in pieces)
+    bare = scene.with_name(f"{name}_bare.yaml")  # the same scene without them
+    mesh = data["mesh"]
+    del mesh["extra"]
+    mesh["draw"] = mesh["draw"][:-2]
+    mesh["materials"] = {k: v for k, v in mesh["materials"].items() if k not in pieces}
+    if not mesh["materials"]:
+        del mesh["materials"]
+    for m in data["muscles"]:
+        m.pop("rigid", None)
+    bare.write_text(yaml.safe_dump(data, sort_keys=False))
     shots = {}
     for label, path in (("teeth", scene), ("bare", bare)):
         for pose, extra in (("rest", []), ("open", ["--au", "AU26=1", "--au", "AU25=1"])):
@@ -179,7 +186,10 @@ def test_gaze_and_lids_only_where_the_head_has_eyes(rigged):
     lids = next(m for m in with_eyes["muscles"] if m["name"] == "lid_upper_R")
     assert "M_EyeLashes" in lids["objects"], "lashes follow the lids"
     assert with_eyes["mesh"]["materials"]["M_EyeLashes"]["opacity"] < 1, "untextured lash cards are a shade"
-    assert "materials" not in without["mesh"]
+    assert not any("opacity" in m for m in without["mesh"]["materials"].values()), "no lash cards to shade"
+    assert {k: v for k, v in with_eyes["mesh"]["materials"].items() if "occlusion" in v} == {
+        "M_Teeth": {"occlusion": INSIDE_OCCLUSION}, "M_GumsTongue": {"occlusion": INSIDE_OCCLUSION}}, \
+        "the materials of the teeth and tongue alone take the occlusion of the inside of a mouth"
     assert "M_EyeLashes" in with_eyes["mesh"]["draw"] and "M_EyeOcclusion" not in with_eyes["mesh"]["draw"], \
         "shells that hug the eyeball (shading helpers) would hide the eyes"
     assert with_eyes["mesh"]["select"] == ["M_Face", "M_BackHead"], "the skin: the face and what is welded to it"

@@ -7,7 +7,7 @@ vertex, weighted by |c|, the thesis' eq. 3.1), or by ``w(v) · (R(c·θ)(v − p
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -50,6 +50,25 @@ class Basis:
     @property
     def count(self) -> int:
         return len(self.index)
+
+
+def follow(basis: Basis, followers: np.ndarray, leaders: np.ndarray) -> Basis:
+    """``basis`` with each follower position moved as its leader is (its own effect dropped): a part welded to
+    the skin where it touches it, as a mouth sack to the lips' inner margin, follows whatever moves the skin."""
+    if len(followers) == 0 or basis.count == 0:
+        return basis
+    keep = ~np.isin(basis.index, followers)
+    order = np.argsort(basis.index)
+    at = np.minimum(np.searchsorted(basis.index[order], leaders), basis.count - 1)
+    found = basis.index[order][at] == leaders
+    rows = np.concatenate([np.nonzero(keep)[0], order[at[found]]])
+    index = np.concatenate([basis.index[keep], followers[found]])
+    sort = np.argsort(index, kind="stable")
+
+    def take(values: np.ndarray | None) -> np.ndarray | None:
+        return None if values is None else values[rows][sort]
+
+    return replace(basis, index=index[sort], delta=take(basis.delta), weight=take(basis.weight))
 
 
 def arc_push(rest: np.ndarray, weight: np.ndarray, pivot: np.ndarray, axis: np.ndarray, angle: float) -> np.ndarray:

@@ -54,6 +54,9 @@ class BuildContext(Ctx):
     file: str
     default_objects: list[str]
     zone_objects: dict[str, np.ndarray] = field(default_factory=dict)  # flat OBJ objects used as zone corners
+    # mesh.follow: positions that move as the selectable position they lie on does (followers, leaders)
+    welded: tuple[np.ndarray, np.ndarray] = field(
+        default_factory=lambda: (np.zeros(0, np.int64), np.zeros(0, np.int64)))
     _coords: dict[tuple[str, ...], tuple] = field(default_factory=dict, repr=False, compare=False)
     _graphs: dict[tuple[str, ...], tuple] = field(default_factory=dict, repr=False, compare=False)
 

@@ -18,7 +18,7 @@ from engine.ecs.world import add_deformer, deformer_entities
 from engine.scene.build import build_deformer
 from engine.scene.spec import SceneSpec, load_scene_spec
 
-MESH_KEYS = ("obj_path", "extra_paths", "up", "front", "draw", "select", "double_sided")
+MESH_KEYS = ("obj_path", "extra_paths", "up", "front", "draw", "select", "double_sided", "follow")
 
 
 @dataclass

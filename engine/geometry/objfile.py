@@ -28,6 +28,8 @@ class Material:
     diffuse_map: Path | None = None
     normal_map: Path | None = None
     line: int = 0
+    occlusion: float | None = None  # a scene's fixed ambient occlusion for it (None: baked where it is skin)
+    double_sided: bool = False  # a scene's: its faces are drawn from both sides
 
 
 @dataclass

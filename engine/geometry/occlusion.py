@@ -19,6 +19,7 @@ import numpy as np
 
 from engine.core.cache import cached, key_of, source_digest
 from engine.geometry import shadow
+from engine.geometry.mesh import MeshData
 from engine.geometry.shadow import CASTER_CELL, casters, depth_map, light_matrix, lit
 
 DIRECTIONS = 64  # enough that a mouth, a nostril and an ear read; each costs one depth map (~10 ms per 10k triangles)
@@ -97,4 +98,19 @@ def mesh_occlusion(rest: np.ndarray, triangles: np.ndarray, normals: np.ndarray,
     return found if found.shape == (len(rest),) else compute()["occlusion"]
 
 
-__all__ = ["DIRECTIONS", "SIZE", "sphere_directions", "ambient_occlusion", "mesh_occlusion"]
+def with_material_occlusion(occlusion: np.ndarray, mesh: MeshData) -> np.ndarray:
+    """``occlusion`` per position with the positions of each material that gives its own (a scene's
+    ``mesh.materials: {NAME: {occlusion: …}}``) set to it: teeth, a tongue or a mouth sack move inside the face, so
+    what hides their rest surface is not what hides it once the mouth opens, and unbaked they would see the whole
+    sky (lit by the ambient, fill and rim light like the cheek)."""
+    fixed = [g for g in mesh.groups if g.material.occlusion is not None]
+    if not fixed:
+        return occlusion
+    out = np.array(occlusion, dtype=np.float32)
+    for group in fixed:
+        out[mesh.vertex_pos[mesh.indices[group.first:group.first + group.count]]] = group.material.occlusion
+    return out
+
+
+__all__ = ["DIRECTIONS", "SIZE", "sphere_directions", "ambient_occlusion", "mesh_occlusion",
+           "with_material_occlusion"]

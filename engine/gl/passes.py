@@ -21,7 +21,7 @@ from engine.geometry.shapes import Shape
 from engine.gl.framebuffer import Offscreen
 from engine.gl.meshgpu import _buffer, _gen
 from engine.gl.program import Uniforms, load_program
-from engine.gl.renderer import Renderer
+from engine.gl.renderer import Renderer, set_culling
 
 MAX_CLASSES = 255  # ids are written as id / 255 into an 8-bit channel
 
@@ -137,11 +137,6 @@ class LabelPass:
         gl.glEnable(gl.GL_DEPTH_TEST)
         gl.glDepthFunc(gl.GL_LEQUAL)
         gl.glDisable(gl.GL_BLEND)
-        if renderer.double_sided:
-            gl.glDisable(gl.GL_CULL_FACE)
-        else:  # as the colour pass culls: the same pixels are covered
-            gl.glEnable(gl.GL_CULL_FACE)
-            gl.glCullFace(gl.GL_BACK)
         self.program.use()
         self.u.mat4("u_view", view)
         self.u.mat4("u_projection", projection)
@@ -149,6 +144,8 @@ class LabelPass:
         gl.glBindVertexArray(self.vao)
         for group in renderer.mesh.groups:
             if group.material.opacity >= 0.999:  # see-through parts label what is behind them
+                # culled as the colour pass culls: the same pixels are covered
+                set_culling(not (renderer.double_sided or group.material.double_sided))
                 renderer.gpu.draw_group(group.first, group.count)
         gl.glBindVertexArray(0)
         self.program.stop()

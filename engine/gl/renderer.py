@@ -14,7 +14,7 @@ from engine.deform.influence import MAX_DEFORMERS, MAX_ROTATIONS
 from engine.deform.strain import FAMILIES, Wrinkles, skin_origin
 from engine.geometry.mesh import MeshData
 from engine.geometry.objfile import Material
-from engine.geometry.occlusion import mesh_occlusion
+from engine.geometry.occlusion import mesh_occlusion, with_material_occlusion
 from engine.geometry.shadow import CASTER_CELL, casters
 from engine.gl.framebuffer import screen_rect
 from engine.gl.lights import DEFAULT_LIGHTS, LightRig
@@ -41,6 +41,16 @@ class Batch:
     count: int
     blend_textured: bool  # see-through in textured mode (opacity < 1 or a diffuse map with alpha)
     blend_flat: bool  # see-through in clay mode (opacity < 1)
+    two_sided: bool = False  # its material is drawn from both sides (culling is off for it)
+
+
+def set_culling(cull: bool) -> None:
+    """Back faces culled or drawn."""
+    if cull:
+        gl.glEnable(gl.GL_CULL_FACE)
+        gl.glCullFace(gl.GL_BACK)
+    else:
+        gl.glDisable(gl.GL_CULL_FACE)
 
 
 def material_table(materials: list[Material], maps: list[tuple[bool, bool]]) -> np.ndarray:
@@ -260,7 +270,7 @@ class Renderer:
                 continue
             flat = mat.opacity < 0.999
             batches.append(Batch(index[mat.name], diffuse, normal, group.first, group.count,
-                                 flat or mat.name in self.gpu.see_through, flat))
+                                 flat or mat.name in self.gpu.see_through, flat, mat.double_sided))
         return batches, materials, maps
 
     def set_highlight(self, positions: np.ndarray) -> None:
@@ -477,7 +487,8 @@ class Renderer:
         mesh = self.mesh
         drawn = np.unique(mesh.triangles)
         receivers = drawn if self._receivers is None else np.intersect1d(self._receivers, drawn)
-        self.gpu.set_occlusion(mesh_occlusion(mesh.rest, mesh.triangles, mesh.normals, receivers, self._cache))
+        baked = mesh_occlusion(mesh.rest, mesh.triangles, mesh.normals, receivers, self._cache)
+        self.gpu.set_occlusion(with_material_occlusion(baked, mesh))
         self._occlusion_baked = True
 
     def screen_rect(self, width: int, height: int) -> tuple[int, int, int, int] | None:
@@ -522,6 +533,8 @@ class Renderer:
                 gl.glBindSampler(unit, self._sampler)
         for batch in batches:
             self._u.int("u_material", batch.material)
+            if not self.double_sided:  # (draw culls back faces then: a two-sided material turns it off)
+                set_culling(not batch.two_sided)
             for unit, texture in ((DIFFUSE_UNIT, batch.diffuse), (NORMAL_UNIT, batch.normal)):
                 if texture is not None and self._bound.get(unit) != texture:
                     gl.glActiveTexture(gl.GL_TEXTURE0 + unit)

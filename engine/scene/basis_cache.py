@@ -113,7 +113,7 @@ def context_digest(ctx: BuildContext) -> str:
     zone_objects = sorted(ctx.zone_objects.items())
     return key_of(*arrays, float(mesh.size), repr([name for name, _ in parts]), *[a for _, a in parts],
                   repr(_canon(list(ctx.default_objects))), repr([name for name, _ in zone_objects]),
-                  *[a for _, a in zone_objects], repr(_canon(ctx.landmarks)))
+                  *[a for _, a in zone_objects], repr(_canon(ctx.landmarks)), *ctx.welded)
 
 
 def deformer_key(spec: DeformerSpec, context: str) -> str | None:

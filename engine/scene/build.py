@@ -6,10 +6,11 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
+from scipy.spatial import cKDTree
 
 from engine.core.cache import cache_beside
 from engine.core.errors import SceneError, SceneErrors, did_you_mean
-from engine.deform.basis import Basis
+from engine.deform.basis import Basis, follow
 from engine.deform.muscle import keep_half_space
 from engine.deform.registry import ZONES, BuildContext
 from engine.deform.spread import spread_cached
@@ -70,7 +71,9 @@ def build_scene(spec: SceneSpec, obj: ObjData | None = None) -> Scene:
         spec.camera.target.resolve(spec.landmarks, str(spec.path))
     zone_objects = {name: obj.positions[list(dict.fromkeys(part.corners_v))]
                     for name, part in obj.parts.items() if name in zone_parts}
-    ctx = BuildContext(mesh, spec.landmarks, str(spec.path), select, zone_objects)
+    _check_parts(spec, obj, spec.follow, "follow")
+    ctx = BuildContext(mesh, spec.landmarks, str(spec.path), select, zone_objects,
+                       welded=coincident(mesh, [n for n in spec.follow if n not in select], select))
     bases = build_all(spec.deformers, ctx, _build_bases)  # through the scene's cache (issue 16)
     return Scene(spec, obj, mesh, bases, list(obj.warnings), ctx)
 
@@ -117,7 +120,19 @@ def build_deformer(spec: DeformerSpec, ctx: BuildContext) -> Basis:
         basis = keep_half_space(basis, ctx, spec.params["half_space"])
     if basis.delta is not None and not np.all(np.isfinite(basis.delta)):
         raise ctx.fail(f"'{spec.name}' produced non-finite displacements; check its geometry", spec.line)
-    return basis
+    return follow(basis, *ctx.welded)
+
+
+def coincident(mesh: MeshData, followers: list[str], leaders: list[str]) -> tuple[np.ndarray, np.ndarray]:
+    """The positions of the ``followers`` objects that lie on one of the ``leaders`` objects' (within a
+    millionth of the mesh size: an OBJ writes a copied vertex as the same text), and that position of each."""
+    mine = np.setdiff1d(mesh.positions_of(followers), mesh.positions_of(leaders)) if followers else []
+    if len(mine) == 0:
+        return np.zeros(0, np.int64), np.zeros(0, np.int64)
+    theirs = mesh.positions_of(leaders)
+    gap, at = cKDTree(mesh.rest[theirs]).query(mesh.rest[mine], distance_upper_bound=1e-6 * mesh.size)
+    on = np.isfinite(gap)
+    return np.asarray(mine, np.int64)[on], np.asarray(theirs, np.int64)[at[on]]
 
 
 def load_scene(path: Path | str, reserved_keys: dict[str, str] | None = None) -> Scene:

@@ -60,10 +60,12 @@ MESH_FIELDS = {
                    "is written as 1 m)", extra={"choices": tuple(UNIT_METRES)}),
     "draw": Field("str_list", "objects to draw (default: every object no zone uses as corners)"),
     "select": Field("str_list", "objects zones select vertices from (default: the drawn objects)"),
+    "follow": Field("str_list", "objects whose vertices lying on a selectable object's move with it, as if welded "
+                    "(a mouth sack hung from the lips' inner margin); their other vertices move on their own"),
     "double_sided": Field("bool", "draw back faces too (for open or inconsistently wound meshes); off culls "
                           "them, which halves the shading work", default=False),
     "materials": Field("mapping", "per-material overrides of the MTL file: {NAME: {diffuse, opacity, "
-                       "diffuse_map}}"),
+                       "diffuse_map, occlusion, double_sided}}"),
 }
 
 MATERIAL_FIELDS = {
@@ -71,6 +73,11 @@ MATERIAL_FIELDS = {
     "opacity": Field("float", "1 opaque, below 1 blended (MTL d)", extra={"min": 0.0, "max": 1.0}),
     "diffuse_map": Field("path", "texture (MTL map_Kd), relative to the scene; its alpha is blended",
                          extra={"suffixes": (".png", ".jpg", ".jpeg")}),
+    "occlusion": Field("float", "ambient occlusion of the surface, 0 (sees the whole sky) to 1, instead of the "
+                       "one baked on the skin: for parts that move inside the face (teeth, tongue, a mouth sack)",
+                       extra={"min": 0.0, "max": 1.0}),
+    "double_sided": Field("bool", "draw its faces from both sides, as mesh.double_sided draws every one: a thin "
+                          "shell seen from behind when the face moves (a mouth sack's walls at stretched corners)"),
 }
 
 MESH_DEFAULTS = {key: f.default for key, f in MESH_FIELDS.items()}
@@ -153,6 +160,7 @@ class SceneSpec:
     extra_paths: list[Path] = field(default_factory=list)  # mesh.extra: OBJ files merged after obj_path
     materials: dict[str, dict[str, Any]] = field(default_factory=dict)  # mesh.materials overrides (+ "__line__")
     wrinkles: Wrinkles = field(default_factory=Wrinkles)  # skin-line shading (top-level 'wrinkles')
+    follow: list[str] = field(default_factory=list)  # mesh.follow: objects welded to the selectable ones
 
     def deformer(self, name: str) -> DeformerSpec | None:
         return next((d for d in self.deformers if d.name == name), None)
@@ -270,7 +278,7 @@ def load_scene_spec(path: Path | str, reserved_keys: dict[str, str] | None = Non
     if not isinstance(doc, LineDict):
         ctx.raise_gathered()  # the scene must be a mapping
 
-    up, front, units, draw, select, double_sided = "+y", "+z", None, None, None, False
+    up, front, units, draw, select, double_sided, follow = "+y", "+z", None, None, None, False, []
     materials: dict[str, dict[str, Any]] = {}
     obj_path = path.parent
     mesh_node = doc.get("mesh")
@@ -279,6 +287,7 @@ def load_scene_spec(path: Path | str, reserved_keys: dict[str, str] | None = Non
         mesh = check_mapping(ctx, top["mesh"], MESH_FIELDS, "'mesh'") if top["mesh"] is not None else MESH_DEFAULTS
         up, front, units, draw, select = mesh["up"], mesh["front"], mesh["units"], mesh["draw"], mesh["select"]
         double_sided = mesh["double_sided"]
+        follow = list(mesh["follow"] or [])
         for name, node in (mesh["materials"] or {}).items():
             with ctx.attempt():
                 values = check_mapping(ctx, node, MATERIAL_FIELDS, f"material '{name}'")
@@ -353,6 +362,7 @@ def load_scene_spec(path: Path | str, reserved_keys: dict[str, str] | None = Non
         lines={"mesh": doc.line_of("mesh"), **{f"mesh.{k}": v for k, v in mesh_node.key_lines.items()}},
         landmarks=landmarks, camera=cam, deformers=deformers, systems=list(systems), raw=doc,
         facs=facs, files=_named_files(deformers), materials=materials, wrinkles=wrinkles, extra_paths=extra_paths,
+        follow=follow,
     )
 
 

@@ -11,6 +11,7 @@ from typing import Any
 import numpy as np
 
 from engine.core.errors import MimikaError, UsageError
+from engine.scene.build import coincident
 from engine.scene.spec import load_landmarks
 from game.rig import standard, teeth
 from game.rig.locate import (
@@ -115,8 +116,16 @@ def classify(head: Head, marks: dict[str, Any], scale: float, skin: list[str]) -
     draw = [name for name in head.parts if name not in shells]
     shade = [mat for name in lashes if name not in shells for mat in dict.fromkeys(head.obj.parts[name].materials)
              if mat in head.obj.materials and head.obj.materials[mat].diffuse_map is None]
+    # the teeth's and tongue's own materials (a material the face shares would darken the face too)
+    elsewhere = {mat for name in draw if name not in rigid for mat in head.obj.parts[name].materials}
+    inside = [mat for name in rigid for mat in dict.fromkeys(head.obj.parts[name].materials)
+              if mat in head.obj.materials and mat not in elsewhere]
+    # a mouth sack hung from the lips (its rim a copy of their inner margin): welded there, seen from both sides
+    sacks = [name for name in rigid if len(coincident(head.mesh, [name], skin)[0])]
+    two_sided = [mat for name in sacks for mat in head.obj.parts[name].materials if mat in inside]
     return Parts(draw=draw, skin=skin, eyes={s: v for s, v in eyes.items() if v}, lids=skin + lashes,
-                 jaw_rigid=rigid, shade=list(dict.fromkeys(shade)))
+                 jaw_rigid=rigid, shade=list(dict.fromkeys(shade)), inside=list(dict.fromkeys(inside)),
+                 follow=sacks, two_sided=list(dict.fromkeys(two_sided)))
 
 
 def rig_head(obj_path: Path, up: str | None, front: str | None, units: str | None,
@@ -161,6 +170,7 @@ def rig_head(obj_path: Path, up: str | None, front: str | None, units: str | Non
         if mouth is not None:
             parts.draw += teeth.OBJECTS
             parts.jaw_rigid += teeth.OBJECTS
+            parts.inside += teeth.OBJECTS  # (each piece's material has its object's name)
     added = "" if mouth is None else " (teeth and tongue added" + (
         f", {mouth.shift:.2f} cm further back to clear the lips)" if mouth.shift > 0.005 else ")")
     progress(f"skin {', '.join(parts.skin)}; eyes {', '.join(sum(parts.eyes.values(), [])) or 'none'}; "

@@ -21,6 +21,7 @@ from game.rig.teeth import Mouth
 from game.rig.teeth import write as write_teeth
 
 FACS = ROOT / "data" / "facs.yaml"
+INSIDE_OCCLUSION = 0.4  # the teeth's and tongue's ambient occlusion, as the bundled head's mouth (data/default.yaml)
 
 
 @dataclass
@@ -33,6 +34,9 @@ class Parts:
     lids: list[str] = field(default_factory=list)  # skin plus lashes
     jaw_rigid: list[str] = field(default_factory=list)  # teeth, tongue
     shade: list[str] = field(default_factory=list)  # materials of lash cards without a texture to cut them out
+    inside: list[str] = field(default_factory=list)  # materials of the teeth and tongue alone: a fixed occlusion
+    follow: list[str] = field(default_factory=list)  # objects inside the mouth that touch the lips (a sack)
+    two_sided: list[str] = field(default_factory=list)  # materials of those, among ``inside``
 
 
 def landmarks_yaml(marks: dict[str, Any], source: str, units: str) -> str:
@@ -156,9 +160,16 @@ def scene_text(rig: Rig, scene_path: Path, landmarks_path: Path, facs_path: Path
         *([f"  units: {rig.units}"] if rig.units else []),
         f"  draw: {flow(rig.parts.draw)}",
         f"  select: {flow(rig.parts.skin)}",
-        *(["  materials:  # lash cards without an alpha texture: a translucent shade, not opaque black"]
+        *([f"  follow: {flow(rig.parts.follow)}  # hung from the lips' inner margin: it moves with them"]
+          if rig.parts.follow else []),
+        *(["  materials:"] if rig.parts.shade or rig.parts.inside else []),
+        *(["    # lash cards without an alpha texture: a translucent shade, not opaque black"]
           + [f"    {name}: {{diffuse: [0.08, 0.06, 0.05], opacity: 0.2}}" for name in rig.parts.shade]
           if rig.parts.shade else []),
+        *([f"    # inside the mouth, moving with the jaw: as dark as an opened mouth keeps them ({INSIDE_OCCLUSION})"]
+          + [f"    {name}: {{occlusion: {INSIDE_OCCLUSION}"
+             + (", double_sided: true}" if name in rig.parts.two_sided else "}") for name in rig.parts.inside]
+          if rig.parts.inside else []),
         f"landmarks: {rel(landmarks_path)}",
         "camera:",
         f"  distance: {round(rig.camera_distance, 3):g}",

@@ -21,6 +21,9 @@ mesh:
     M_ScleraLeft: {diffuse: [1, 1, 1], diffuse_map: ict_eye.png}
     M_IrisRight: {diffuse: [0.36, 0.23, 0.13]}
     M_IrisLeft: {diffuse: [0.36, 0.23, 0.13]}
+    # inside the mouth, moving with the jaw: as dark as an opened mouth keeps them, as `mimika rig` writes
+    M_Teeth: {occlusion: 0.4}
+    M_GumsTongue: {occlusion: 0.4}
 landmarks: ict_landmarks.yaml
 camera:
   distance: 1.19  # from the face's front (the default target); the eye where it was at 1.4 from the box's centre
