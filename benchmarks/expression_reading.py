@@ -143,6 +143,16 @@ tightened, reads as anger on every head, the artist's too (disgust at most 0.19)
 its rarest in training. Over the six expressions with a class, ours read 0.542 before and 0.604 after (the artist's
 0.615 and 0.648).
 
+The parts inside the mouth were then given an ambient occlusion of their own (`mesh.materials: {occlusion: 0.4}`:
+the skin's is baked from its rest surface, and the teeth, gums, tongue and a mouth sack had none, lit by the
+ambient, fill and rim light as the cheek is), on ICT-FaceKit's teeth and gums (the artist's scene, the hand scene
+and the auto rig alike), the bundled head's mouth and the teeth `mimika rig` adds; the added and the generated
+teeth were shaped into single teeth, and the bundled head's sack was welded to the lips and drawn from both sides
+(fear had opened holes onto the background at its lip corners). Surprise: the artist's 0.94 -> 0.98, ICT's hand
+and auto rigs 0.86 / 0.60 -> 0.93 / 0.83, the scan 0.61 -> 0.72; fear: the artist's 0.28 -> 0.48 (now read as fear),
+ICT's rigs 0.23 / 0.15 -> 0.33 / 0.23; the scan's anger 0.58 -> 0.52, the rest within 0.03. Ours 0.604 -> 0.621,
+the artist's 0.648 -> 0.685.
+
 The rig then gave the heads without teeth the generated head's (game/rig/teeth.py): Lee Perry-Smith's anger 0.42 ->
 0.56, its surprise 0.64 -> 0.50, the MakeHuman auto rig's anger 0.33 -> 0.24 and surprise 0.85 -> 0.83 (the
 classifier takes a toothless black mouth for surprise); with the lower row's edge on the lip line, as on the

@@ -6,7 +6,6 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
-from scipy.spatial import cKDTree
 
 from engine.core.cache import cache_beside
 from engine.core.errors import SceneError, SceneErrors, did_you_mean
@@ -130,8 +129,14 @@ def coincident(mesh: MeshData, followers: list[str], leaders: list[str]) -> tupl
     if len(mine) == 0:
         return np.zeros(0, np.int64), np.zeros(0, np.int64)
     theirs = mesh.positions_of(leaders)
-    gap, at = cKDTree(mesh.rest[theirs]).query(mesh.rest[mine], distance_upper_bound=1e-6 * mesh.size)
-    on = np.isfinite(gap)
+    # the same point is the same grid cell (no KD-tree: importing scipy.spatial costs every scene ~0.3 s)
+    cells = np.round(mesh.rest[np.concatenate([theirs, mine])] / (1e-6 * mesh.size)).astype(np.int64)
+    _, cell = np.unique(cells, axis=0, return_inverse=True)
+    cell = cell.ravel()
+    first = np.full(cell.max() + 1, -1, dtype=np.int64)
+    first[cell[:len(theirs)][::-1]] = np.arange(len(theirs))[::-1]  # a leader in each cell, the first
+    at = first[cell[len(theirs):]]
+    on = at >= 0
     return np.asarray(mine, np.int64)[on], np.asarray(theirs, np.int64)[at[on]]
 
 
