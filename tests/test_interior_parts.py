@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import os
+import re
 import subprocess
 import sys
 
@@ -110,3 +111,14 @@ def test_the_sack_is_seen_from_both_sides_where_the_corners_stretch(tmp_path):
         face = image[350:430, 180:335]  # the open mouth and the skin around it, well inside the outline
         holes[sided] = int((np.abs(face - background).max(axis=2) <= 2).sum())
     assert holes["false"] > 40 and holes["true"] == 0, holes
+
+
+def test_check_says_what_follow_welds_and_warns_where_nothing_is(tmp_path):
+    path = bundled(tmp_path, "warn", DEFAULT.read_text().replace(FOLLOW, "  follow: [mouth, eye_L]\n"))
+    out = subprocess.run([sys.executable, "-m", "game", "check", str(path)], capture_output=True, text=True,
+                         cwd=ROOT, env={**os.environ, "PYTHONPATH": str(ROOT)}, timeout=120)
+    assert out.returncode == 0, out.stderr
+    welded = re.search(r"follow mouth: (\d+) vertices", out.stdout)
+    assert welded and int(welded.group(1)) > 100 and "follow eye_L: 0 vertices" in out.stdout
+    assert "'follow' names 'eye_L', but none of its vertices lies on a vertex of the selectable" in out.stderr
+    assert "'mouth'" not in out.stderr

@@ -71,10 +71,17 @@ def build_scene(spec: SceneSpec, obj: ObjData | None = None) -> Scene:
     zone_objects = {name: obj.positions[list(dict.fromkeys(part.corners_v))]
                     for name, part in obj.parts.items() if name in zone_parts}
     _check_parts(spec, obj, spec.follow, "follow")
-    ctx = BuildContext(mesh, spec.landmarks, str(spec.path), select, zone_objects,
-                       welded=coincident(mesh, [n for n in spec.follow if n not in select], select))
+    welded = coincident(mesh, [n for n in spec.follow if n not in select], select)
+    warnings = list(obj.warnings)
+    for name in spec.follow:
+        if name in select or not np.isin(mesh.part_positions[name], welded[0]).any():
+            where = f"{spec.path}:{spec.lines.get('mesh.follow', spec.lines['mesh'])}"
+            warnings.append(f"{where}: 'follow' names '{name}', but " + (
+                "it is selectable itself (mesh.select): it moves as the skin does already" if name in select else
+                "none of its vertices lies on a vertex of the selectable objects: nothing of it is welded"))
+    ctx = BuildContext(mesh, spec.landmarks, str(spec.path), select, zone_objects, welded=welded)
     bases = build_all(spec.deformers, ctx, _build_bases)  # through the scene's cache (issue 16)
-    return Scene(spec, obj, mesh, bases, list(obj.warnings), ctx)
+    return Scene(spec, obj, mesh, bases, warnings, ctx)
 
 
 def _build_bases(specs: list[DeformerSpec], ctx: BuildContext) -> list[Basis]:

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import argparse
 
+import numpy as np
+
 from game.options import load_scene_reporting
 
 
@@ -21,6 +23,9 @@ def run(args: argparse.Namespace) -> int:
     spec = scene.spec
     print(f"{spec.path}: valid — {len(scene.mesh.rest)} positions, {len(scene.mesh.vertex_pos)} render vertices, "
           f"{len(scene.mesh.triangles)} triangles, {len(spec.deformers)} zones/muscles")
+    for name in spec.follow:
+        welded = int(np.isin(scene.mesh.part_positions[name], scene.context.welded[0]).sum())
+        print(f"  follow {name}: {welded} vertices on the selectable objects move with them")
     for d, basis in zip(spec.deformers, scene.bases, strict=True):
         keys = "/".join(k for k in (d.increase, d.decrease) if k) or "-"
         print(f"  {d.kind.section.noun:<6} {d.name:<20} {d.type:<10} {basis.count:>6} vertices  keys {keys}")
