@@ -33,6 +33,15 @@ def _buffer(data: np.ndarray, usage: int = gl.GL_STATIC_DRAW) -> int:
     return buf
 
 
+def set_culling(cull: bool) -> None:
+    """Back faces culled or drawn."""
+    if cull:
+        gl.glEnable(gl.GL_CULL_FACE)
+        gl.glCullFace(gl.GL_BACK)
+    else:
+        gl.glDisable(gl.GL_CULL_FACE)
+
+
 def upload(buf: int, data: np.ndarray, usage: int = gl.GL_STATIC_DRAW) -> None:
     gl.glBindBuffer(gl.GL_COPY_WRITE_BUFFER, buf)
     gl.glBufferData(gl.GL_COPY_WRITE_BUFFER, max(data.nbytes, 4), data.ctypes.data if data.nbytes else None, usage)

@@ -19,9 +19,9 @@ from pyglet import gl
 
 from engine.geometry.shapes import Shape
 from engine.gl.framebuffer import Offscreen
-from engine.gl.meshgpu import _buffer, _gen
+from engine.gl.meshgpu import _buffer, _gen, set_culling
 from engine.gl.program import Uniforms, load_program
-from engine.gl.renderer import Renderer, set_culling
+from engine.gl.renderer import Renderer
 
 MAX_CLASSES = 255  # ids are written as id / 255 into an 8-bit channel
 

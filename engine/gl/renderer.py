@@ -18,7 +18,7 @@ from engine.geometry.occlusion import mesh_occlusion, with_material_occlusion
 from engine.geometry.shadow import CASTER_CELL, casters
 from engine.gl.framebuffer import screen_rect
 from engine.gl.lights import DEFAULT_LIGHTS, LightRig
-from engine.gl.meshgpu import GpuMesh, _buffer, _gen, upload
+from engine.gl.meshgpu import GpuMesh, _buffer, _gen, set_culling, upload
 from engine.gl.program import Program, ProgramCache, Uniforms
 from engine.gl.shadow import BIAS, ShadowMap, shadow_size
 
@@ -42,15 +42,6 @@ class Batch:
     blend_textured: bool  # see-through in textured mode (opacity < 1 or a diffuse map with alpha)
     blend_flat: bool  # see-through in clay mode (opacity < 1)
     two_sided: bool = False  # its material is drawn from both sides (culling is off for it)
-
-
-def set_culling(cull: bool) -> None:
-    """Back faces culled or drawn."""
-    if cull:
-        gl.glEnable(gl.GL_CULL_FACE)
-        gl.glCullFace(gl.GL_BACK)
-    else:
-        gl.glDisable(gl.GL_CULL_FACE)
 
 
 def material_table(materials: list[Material], maps: list[tuple[bool, bool]]) -> np.ndarray:
@@ -414,11 +405,8 @@ class Renderer:
             gl.glClearBufferuiv(gl.GL_COLOR, 1, (gl.GLuint * 4)(0, 0, 0, 0))
         gl.glEnable(gl.GL_DEPTH_TEST)
         gl.glDepthFunc(gl.GL_LEQUAL)
-        if self.double_sided:
-            gl.glDisable(gl.GL_CULL_FACE)
-        else:  # the far side of a closed head is hidden anyway: not shading it saves about a third of a frame
-            gl.glEnable(gl.GL_CULL_FACE)
-            gl.glCullFace(gl.GL_BACK)
+        # the far side of a closed head is hidden anyway: not shading it saves about a third of a frame
+        set_culling(not self.double_sided)
         # opaque draws replace what is behind them: blending them would give the same pixels at a cost
         gl.glDisable(gl.GL_BLEND)
         gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)

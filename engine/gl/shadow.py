@@ -9,7 +9,7 @@ import numpy as np
 from pyglet import gl
 
 from engine.geometry.shadow import FACTOR, UNITS, light_matrix
-from engine.gl.meshgpu import _gen
+from engine.gl.meshgpu import _gen, set_culling
 from engine.gl.program import Program, Uniforms
 
 SIZES = (256, 1024)  # texels a side, about as many as the frame has pixels across, within these (shadow_size)
@@ -74,11 +74,9 @@ class ShadowMap:
         gl.glClear(gl.GL_DEPTH_BUFFER_BIT)
         gl.glEnable(gl.GL_DEPTH_TEST)
         gl.glDepthFunc(gl.GL_LESS)
-        if cull:  # only the faces turned to the light can be the nearest it sees: half the triangles
-            gl.glEnable(gl.GL_CULL_FACE)
-            gl.glCullFace(gl.GL_BACK)
-        else:  # a mesh wound either way (double_sided): both sides cast
-            gl.glDisable(gl.GL_CULL_FACE)
+        # only the faces turned to the light can be the nearest it sees (half the triangles); a mesh wound either
+        # way (double_sided): both sides cast
+        set_culling(cull)
         gl.glEnable(gl.GL_POLYGON_OFFSET_FILL)  # slopes to the light a little deeper: no acne
         gl.glPolygonOffset(FACTOR, UNITS)
         program.use()

@@ -74,7 +74,7 @@ def build_scene(spec: SceneSpec, obj: ObjData | None = None) -> Scene:
     welded = coincident(mesh, [n for n in spec.follow if n not in select], select)
     warnings = list(obj.warnings)
     for name in spec.follow:
-        if name in select or not np.isin(mesh.part_positions[name], welded[0]).any():
+        if name in select or not welded_count(mesh, welded, name):
             where = f"{spec.path}:{spec.lines.get('mesh.follow', spec.lines['mesh'])}"
             warnings.append(f"{where}: 'follow' names '{name}', but " + (
                 "it is selectable itself (mesh.select): it moves as the skin does already" if name in select else
@@ -127,6 +127,12 @@ def build_deformer(spec: DeformerSpec, ctx: BuildContext) -> Basis:
     if basis.delta is not None and not np.all(np.isfinite(basis.delta)):
         raise ctx.fail(f"'{spec.name}' produced non-finite displacements; check its geometry", spec.line)
     return follow(basis, *ctx.welded)
+
+
+def welded_count(mesh: MeshData, welded: tuple[np.ndarray, np.ndarray], name: str) -> int:
+    """How many of object ``name``'s positions ``welded`` (``coincident``'s followers and leaders) moves with
+    the skin."""
+    return int(np.isin(mesh.part_positions[name], welded[0]).sum())
 
 
 def coincident(mesh: MeshData, followers: list[str], leaders: list[str]) -> tuple[np.ndarray, np.ndarray]:

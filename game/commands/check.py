@@ -4,8 +4,6 @@ from __future__ import annotations
 
 import argparse
 
-import numpy as np
-
 from game.options import load_scene_reporting
 
 
@@ -17,6 +15,7 @@ def add_parser(sub: argparse._SubParsersAction, common: argparse.ArgumentParser,
 
 
 def run(args: argparse.Namespace) -> int:
+    from engine.scene.build import welded_count
     from game.keymap import reserved
 
     scene = load_scene_reporting(args.scene, reserved())
@@ -24,7 +23,7 @@ def run(args: argparse.Namespace) -> int:
     print(f"{spec.path}: valid — {len(scene.mesh.rest)} positions, {len(scene.mesh.vertex_pos)} render vertices, "
           f"{len(scene.mesh.triangles)} triangles, {len(spec.deformers)} zones/muscles")
     for name in spec.follow:
-        welded = int(np.isin(scene.mesh.part_positions[name], scene.context.welded[0]).sum())
+        welded = welded_count(scene.mesh, scene.context.welded, name)
         print(f"  follow {name}: {welded} vertices on the selectable objects move with them")
     for d, basis in zip(spec.deformers, scene.bases, strict=True):
         keys = "/".join(k for k in (d.increase, d.decrease) if k) or "-"
