@@ -549,7 +549,7 @@ muscles:
     lid: lid_R_lower
     closed_at: {at: lid_R_upper, offset: [0, -0.1, 0]}
     radius: eye_radius
-    overshoot: 0.5
+    overshoot: 0.5289
     margin: 40
     hold: 0.15
     reach: 120
@@ -564,7 +564,7 @@ muscles:
     lid: lid_L_lower
     closed_at: {at: lid_L_upper, offset: [0, -0.1, 0]}
     radius: eye_radius
-    overshoot: 0.5
+    overshoot: 0.5303
     margin: 40
     hold: 0.15
     reach: 120

@@ -10,9 +10,12 @@ muscle that moves none of those points much, or moves them another way than on t
 landmark: the two fields' cosine below ``MIN_COSINE``), is matched by its reach instead: the 99th percentile of
 its displacement at contraction 1, in template centimetres, against ``standard.REACH_CM``. Before that, a linear
 muscle's falloff radii written in centimetres are scaled by the muscle's length on this head over its length on
-ICT-FaceKit (``fit_falloffs``), so they stay the same fraction of the muscle. Rotations (jaw, lids, gaze) are
-angles and need no calibration. ``python -m game.rig.calibrate SCENE`` prints both tables for a scene made with
-scale 1.
+ICT-FaceKit (``fit_falloffs``), so they stay the same fraction of the muscle. Rotations are angles and mostly
+need no calibration: the jaw's and the gaze's are the same on every head, and an upper lid closes where it meets
+the lower one. The lower lid is the exception: its angle is a share (``overshoot``) of the way to the upper lid,
+so a narrower or rounder eye than ICT-FaceKit's raised it less in AU7 (MakeHuman 0.79 times as far, the Lee
+Perry-Smith scan 0.68 times), and its ``overshoot`` is scaled as a muscle's strength (``ANGLE_GAINED``).
+``python -m game.rig.calibrate SCENE`` prints both tables for a scene made with scale 1.
 """
 
 from __future__ import annotations
@@ -23,7 +26,9 @@ from pathlib import Path
 import numpy as np
 
 from engine.deform.basis import ROTATE
-from engine.geometry.mesh import nearest
+from engine.deform.evaluate import evaluate_positions_at
+from engine.deform.influence import pack
+from engine.geometry.mesh import face_normal_sums, nearest
 from engine.scene.build import Scene, load_scene
 from game.rig import standard
 from game.rig.falloffs import GAIN_LIMITS
@@ -42,6 +47,8 @@ MIN_COSINE = 0.8  # below this the head's landmarks move another way than the re
 # 0.159, now 0.200) and the FER classifier (benchmarks/expression_reading.py) read its joy 0.27 (mean over
 # intensities 0.9/1.0/1.1), 0.67 with the rise matched
 RISE_ONLY = {"zygomatic_major_R": "lip_corner_R", "depressor_anguli_R": "lip_corner_R"}
+# rotations matched at the landmarks by their angle's scale (``overshoot``) as muscles are by their strength
+ANGLE_GAINED = {"lid_lower_R"}
 
 # Each standard muscle's motion at contraction 1 on ICT-FaceKit's hand scene (tests/scenes/ict.yaml: the standard
 # rig at scale 1 with the kit's own landmarks), at the landmarks it moves, per outer-eye-corner distance in the
@@ -67,6 +74,7 @@ MOTION: dict[str, dict[str, tuple[float, float, float]]] = {
     "depressor_anguli_R": {"lip_corner_R": (0.0000, -0.0476, 0.0000)},
     "depressor_labii_R": {"lip_corner_R": (-0.0016, -0.0111, -0.0044),
         "lower_lip_center": (-0.0094, -0.0257, -0.0127)},
+    "lid_lower_R": {"lid_R_lower": (0.0142, 0.0307, 0.0116)},
     "procerus": {"brow_R_inner": (0.0051, -0.0243, 0.0038), "brow_L_inner": (-0.0049, -0.0236, 0.0035)},
     "mentalis": {"lip_corner_R": (0.0000, 0.0095, 0.0319), "lip_corner_L": (0.0000, 0.0095, 0.0320),
         "lower_lip_center": (0.0000, 0.0629, 0.0655), "chin": (0.0000, 0.0875, 0.0219)},
@@ -93,16 +101,29 @@ def landmark_rows(scene: Scene) -> tuple[list[str], np.ndarray, float] | None:
 
 
 def motions(scene: Scene) -> dict[str, dict[str, np.ndarray]]:
-    """Each displacement deformer's motion at contraction 1 at the skin vertex nearest each of ``POINTS`` the
-    scene names, in its scene frame, per outer-eye-corner distance; empty without the outer eye corners."""
+    """Each displacement deformer's (and each ``ANGLE_GAINED`` rotation's) motion at contraction 1 at the skin
+    vertex nearest each of ``POINTS`` the scene names, in its scene frame, per outer-eye-corner distance; empty
+    without the outer eye corners."""
     found = landmark_rows(scene)
     if found is None:
         return {}
     names, rows, eye = found
     spec, mesh = scene.spec, scene.mesh
     out = {}
+    sums = None
     for d, basis in zip(spec.deformers, scene.bases, strict=True):
-        if basis is None or basis.kind == ROTATE or basis.delta is None or basis.count == 0:
+        if basis is None or basis.count == 0:
+            continue
+        if basis.kind == ROTATE:
+            if standard.right_name(d.name) not in ANGLE_GAINED:
+                continue
+            sums = face_normal_sums(mesh.rest, mesh.triangles) if sums is None else sums
+            turned = evaluate_positions_at(mesh.rest, pack([basis], mesh.rest, mesh.triangles, sums), np.ones(1),
+                                           rows)
+            delta = (turned - mesh.rest[rows]) @ mesh.frame.T / eye
+            out[d.name] = dict(zip(names, delta, strict=True))
+            continue
+        if basis.delta is None:
             continue
         at = {int(v): i for i, v in enumerate(basis.index)}
         moved = {}
@@ -147,10 +168,16 @@ def reaches(scene: Scene) -> dict[str, float]:
 
 
 def gains(scene_path: Path, scale: float) -> dict[str, float]:
-    """Strength factors for the muscles of a rig written with OBJ units per template cm ``scale``."""
+    """Strength factors for the muscles of a rig written with OBJ units per template cm ``scale`` (and angle
+    factors for the ``ANGLE_GAINED`` rotations)."""
     out = {}
     scene = load_scene(scene_path)
     moved = motions(scene)
+    for name in moved:
+        if standard.right_name(name) in ANGLE_GAINED:
+            gain = motion_gain(name, moved[name])
+            if gain is not None and GAIN_LIMITS[0] <= gain <= GAIN_LIMITS[1] and abs(gain - 1.0) > 1e-3:
+                out[name] = gain
     for name, reach in reaches(scene).items():
         gain = motion_gain(name, moved[name]) if name in moved else None  # (pads have no entry: not scaled)
         if gain is not None and not GAIN_LIMITS[0] <= gain <= GAIN_LIMITS[1]:
@@ -171,8 +198,8 @@ def motion_table(scene: Scene) -> dict[str, dict[str, np.ndarray]]:
     table = {}
     for spec in standard.SIDED + standard.MIDLINE:
         name = spec["name"]
-        if name not in moved or "strength" not in spec:  # pads are corrections that scale with the head
-            continue
+        if name not in moved or ("strength" not in spec and name not in ANGLE_GAINED):
+            continue  # pads are corrections that scale with the head
         if name in RISE_ONLY:
             table[name] = {RISE_ONLY[name]: moved[name][RISE_ONLY[name]] * (0.0, 1.0, 0.0)}
             continue

@@ -446,7 +446,8 @@ def right_name(name: str) -> str:
 
 def rig(scale: float, groups: dict[str, list[str]], gaze: bool, frame: np.ndarray | None = None,
         gains: dict[str, float] | None = None) -> list[Spec]:
-    """The muscles for a head; ``gains`` (game.rig.calibrate) multiply named muscles' strength and push."""
+    """The muscles for a head; ``gains`` (game.rig.calibrate) multiply named muscles' strength and push, and a
+    lower lid's angle (its overshoot)."""
     out = []
     for spec in SIDED:
         out.append(scaled(spec, scale, groups, frame))
@@ -461,7 +462,7 @@ def rig(scale: float, groups: dict[str, list[str]], gaze: bool, frame: np.ndarra
     for spec in out:
         gain = (gains or {}).get(spec["name"])
         if gain is not None:
-            for key in ("strength", "protrude"):
+            for key in ("strength", "protrude", "overshoot"):
                 if key in spec:
                     spec[key] = spec[key] * gain
     return out
