@@ -119,7 +119,7 @@ def test_every_rigged_muscle_moves_the_face_as_far_as_on_the_reference_rig(rigge
     factor would be extreme is left alone (a landmark is off there)."""
     from engine.scene.build import load_scene
     from game.rig import standard
-    from game.rig.calibrate import GAIN_LIMITS, RISE_ONLY, motion_gain, motions, reaches
+    from game.rig.calibrate import ANGLE_GAINED, GAIN_LIMITS, RISE_ONLY, motion_gain, motions, reaches
 
     marks = yaml.safe_load(rigged[name].with_name(f"{name}_landmarks.yaml").read_text())
     ict = yaml.safe_load(HEADS["ict"][1].read_text())
@@ -132,6 +132,8 @@ def test_every_rigged_muscle_moves_the_face_as_far_as_on_the_reference_rig(rigge
     assert len(by_motion) >= 25, gains
     # a smile and a frown read by the lip corners' rise: their pullers are matched there on every head
     assert {f"{m[:-2]}_{side}" for m in RISE_ONLY for side in "RL"} <= by_motion, gains
+    # and the lower lids by their angle (an eye narrower or rounder than ICT's raised its lid less in AU7)
+    assert {f"{m[:-2]}_{side}" for m in ANGLE_GAINED for side in "RL"} <= by_motion, gains
     found = reaches(scene)
     ratios = {m: found[m] / (standard.REACH_CM[standard.right_name(m)] * scale) for m in found
               if standard.right_name(m) in standard.REACH_CM and m not in by_motion}
