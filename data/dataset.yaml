@@ -116,8 +116,9 @@ classes:
   - {name: sclera, objects: [eye_L, eye_R]}
   - {name: iris, objects: [eye_L, eye_R], uv_disc: [0.5, 0.5, 0.085]}
   - {name: mouth, objects: [mouth]}
-  - {name: teeth, objects: [mouth], uv: [0.5, 0.5, 1.0, 1.0]}
+  - {name: teeth, objects: [mouth], uv: [0.5, 0.7, 1.0, 1.0]}  # (its gums, v 0.5-0.7, are the mouth's)
   - {name: tongue, objects: [mouth], uv: [0.5, 0.0, 1.0, 0.5]}
   # what `mimika rig` gives a head without teeth (game/rig/teeth.py), for --heads
+  - {name: mouth, objects: [mimika_gums]}
   - {name: teeth, objects: [mimika_teeth]}
   - {name: tongue, objects: [mimika_tongue]}

@@ -183,7 +183,7 @@ def test_default_params_file_matches_defaults() -> None:
 
 
 def test_data_size_is_modest() -> None:
-    assert sum(p.stat().st_size for p in DATA.iterdir()) < 9.0e6  # ~8.6 MB with the ear parts
+    assert sum(p.stat().st_size for p in DATA.iterdir()) < 9.0e6  # ~8.96 MB with the ear parts and the gums
 
 
 def test_obj_structure() -> None:

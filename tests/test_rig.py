@@ -147,20 +147,21 @@ def test_every_rigged_muscle_moves_the_face_as_far_as_on_the_reference_rig(rigge
 @pytest.mark.parametrize("name", ["lee_perry_smith", "makehuman"])
 def test_a_head_without_teeth_gets_them_behind_its_lips(rigged, name, tmp_path):
     """game.rig.teeth: the scan and MakeHuman's head have no teeth or tongue; the rig writes the generated head's
-    beside the scene (mesh.extra), the jaw turns the lower row, and they show only when the mouth opens: at rest
-    the face is drawn as without them (nothing pokes through the lips), open they fill part of the cavity."""
+    (and gums) beside the scene (mesh.extra), the jaw turns the lower row, and they show only when the mouth
+    opens: at rest the face is drawn as without them (nothing pokes through the lips), open they fill part of the
+    cavity."""
     scene = rigged[name]
     data = yaml.safe_load(scene.read_text())
     assert data["mesh"]["extra"] == [f"{name}_mouth.obj"] and (scene.parent / f"{name}_mouth.obj").is_file()
-    pieces = ["mimika_teeth", "mimika_tongue"]
-    assert data["mesh"]["draw"][-2:] == pieces and not set(pieces) & set(data["mesh"]["select"])
+    pieces = ["mimika_teeth", "mimika_gums", "mimika_tongue"]
+    assert data["mesh"]["draw"][-3:] == pieces and not set(pieces) & set(data["mesh"]["select"])
     assert [m["rigid"] for m in data["muscles"] if "rigid" in m] == [pieces]
     assert "extra" not in yaml.safe_load(rigged["ict"].read_text())["mesh"], "ICT-FaceKit has teeth of its own"
     assert all(data["mesh"]["materials"][p] == {"occlusion": INSIDE_OCCLUSION} for p in pieces)
     bare = scene.with_name(f"{name}_bare.yaml")  # the same scene without them
     mesh = data["mesh"]
     del mesh["extra"]
-    mesh["draw"] = mesh["draw"][:-2]
+    mesh["draw"] = mesh["draw"][:-3]
     mesh["materials"] = {k: v for k, v in mesh["materials"].items() if k not in pieces}
     if not mesh["materials"]:
         del mesh["materials"]

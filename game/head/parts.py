@@ -71,6 +71,16 @@ LOWER_TEETH = (0.53, 0.59, 0.69, 0.70, 0.71)
 TOOTH_ROUND = 0.09  # cm the biting edge rises (falls, below) at a tooth's sides: rounded corners, a notch between
 TOOTH_BULGE = 0.04  # cm a tooth's front bulges out between the grooves that part it from its neighbours
 TOOTH_SAMPLES = 6  # arch points per tooth
+# A crown's front is convex from the biting edge to the gum (cm forward of the flat slab at its middle) and thin
+# at the edge (cm set back there): a flat front shaded as one grey band with a straight highlight across it
+CROWN_CURVE = 0.05
+EDGE_SET_BACK = 0.05
+CROWN_ROWS = 4  # rows of the front from the biting edge to the root
+# The gums: a band over each row's root, its edge arched over each tooth and dipping between neighbours (cm)
+GUM_LINE = 0.72  # from the upper row's biting edge (the lower row's: GUM_LINE_LOWER) to the gum's edge
+GUM_LINE_LOWER = 0.5
+PAPILLA = 0.16  # how far the gum's edge reaches toward the biting edge between two teeth
+GUM_PROUD = 0.03  # cm the gum stands in front of the crown it meets
 
 
 def _row_profile(widths: Array, span: float) -> tuple[Array, Array, Array]:
@@ -86,58 +96,80 @@ def _row_profile(widths: Array, span: float) -> tuple[Array, Array, Array]:
     return ang, np.sin(np.pi * local), 1.0 - np.sqrt(np.clip(1.0 - (2.0 * local - 1.0) ** 2, 0.0, 1.0))
 
 
+def _crown_front(s: Array) -> Array:
+    """The crown's front relative to the slab at fraction ``s`` of the way from the biting edge to the root."""
+    return CROWN_CURVE * 4.0 * s * (1.0 - s) - EDGE_SET_BACK * (1.0 - s) ** 2
+
+
+def _arch_slab(ang: Array, centre: Array, rows: list[tuple[Array, Array]]) -> tuple[Array, Array]:
+    """A closed slab along the arch, its faces wound outward: ``rows`` are its cross-section's corners in order
+    round it, each (radius from ``centre``, height) per arch angle; consecutive rows are joined, the last to the
+    first, and both ends capped."""
+    m, n = len(ang), len(rows)
+    radii = np.stack([np.broadcast_to(r, ang.shape) for r, _ in rows])
+    heights = np.stack([np.broadcast_to(y, ang.shape) for _, y in rows])
+    sin, cos = np.sin(ang), np.cos(ang)
+    p = np.column_stack([(centre[0] + radii * sin).ravel(), heights.ravel(), (centre[2] + radii * cos).ravel()])
+    i = np.arange(m - 1)
+    side = []
+    for s in range(n):
+        a0, a1 = s * m, ((s + 1) % n) * m
+        side.append(np.column_stack([a0 + i, a1 + i, a1 + i + 1]))
+        side.append(np.column_stack([a0 + i, a1 + i + 1, a0 + i + 1]))
+    caps = [np.array([[e, k * m + e, (k + 1) * m + e] for k in range(1, n - 1)]) for e in (0, m - 1)]
+    f = np.concatenate(side + caps)
+    a, b, c = (p[f[:, k]] for k in range(3))
+    normal = np.cross(b - a, c - a)
+    # outward: a side face away from its cross-section's middle, an end cap along the arch away from the slab
+    col = f[:, 0] % m
+    r_mid, y_mid = radii[:, col].mean(axis=0), heights[:, col].mean(axis=0)
+    out = (a + b + c) / 3.0 - np.column_stack([centre[0] + r_mid * sin[col], y_mid, centre[2] + r_mid * cos[col]])
+    ends = sum(len(x) for x in side)
+    tangent = np.column_stack([cos[col], np.zeros(len(f)), -sin[col]])
+    out[ends:] = tangent[ends:] * np.where(col[ends:] == 0, -1.0, 1.0)[:, None]
+    flip = np.einsum("ij,ij->i", normal, out) < 0.0
+    f[flip] = f[flip][:, [0, 2, 1]]
+    return p, f
+
+
 def dental(mouth: Array, hw: float, lf: float, front_z: float, lower_top: float = 0.08) -> list[tuple[Array, Array]]:
     """The upper and lower teeth rows (curved slabs along the dental arch, their fronts and biting edges shaped
-    into incisors, canines and premolars) and the tongue (a flattened ellipsoid on the cavity's floor), each
-    (positions, faces wound outward), in a head frame of centimetres (x right, y up, z front): ``mouth`` the
-    mouth's centre on the lip line, ``hw`` its half width, ``lf`` the lower face's height factor, ``front_z`` the
-    depth of the teeth's front, ``lower_top`` how far below the lip line the lower row's edge lies. The generated
-    head's mouth holds them, and `mimika rig` gives them to a head that has none (game/rig/teeth.py)."""
+    into incisors, canines and premolars, each crown's front convex from its biting edge to the gum), the tongue
+    (a flattened ellipsoid on the cavity's floor), and the upper and lower gums (bands over the rows' roots, their
+    edges arched over each tooth), each (positions, faces wound outward), in a head frame of centimetres (x
+    right, y up, z front): ``mouth`` the mouth's centre on the lip line, ``hw`` its half width, ``lf`` the lower
+    face's height factor, ``front_z`` the depth of the teeth's front, ``lower_top`` how far below the lip line
+    the lower row's edge lies. The generated head's mouth holds them, and `mimika rig` gives them to a head that
+    has none (game/rig/teeth.py)."""
     _, my, _ = mouth
-    out = []
+    out, gums = [], []
+    s = np.linspace(0.0, 1.0, CROWN_ROWS)
     for upper in (True, False):
         radius = 2.35 * hw / 2.5 if upper else 2.2 * hw / 2.5
         arc_c = np.array([0.0, 0.0, front_z - radius - (0.0 if upper else 0.12)])
         ang, bulge, rounding = _row_profile(np.array(UPPER_TEETH if upper else LOWER_TEETH), 1.15)
         if upper:
             y0, y1 = my - 0.05, my + 0.95
-            bite = y0 + TOOTH_ROUND * rounding
+            bite, root = y0 + TOOTH_ROUND * rounding, np.full_like(ang, y1)
         else:
             y0, y1 = my - 0.9, my - lower_top
-            bite = y1 - TOOTH_ROUND * rounding
+            bite, root = y1 - TOOTH_ROUND * rounding, np.full_like(ang, y0)
         front = radius + TOOTH_BULGE * bulge
-        low, high = (bite, y1) if upper else (y0, bite)  # the biting edge is the bottom of the upper row
-        ring_pts = []
-        for rr, yy in ((front, low), (front, high), (radius - 0.55, high), (radius - 0.55, low)):
-            ring_pts.append(
-                np.column_stack([arc_c[0] + rr * np.sin(ang), np.broadcast_to(yy, ang.shape),
-                                 arc_c[2] + rr * np.cos(ang)])
-            )
-        p = np.vstack(ring_pts)
-        m = len(ang)
-        f = []
-        for s in range(4):
-            a0, a1 = s * m, ((s + 1) % 4) * m
-            i = np.arange(m - 1)
-            f.append(np.column_stack([a0 + i, a1 + i, a1 + i + 1]))
-            f.append(np.column_stack([a0 + i, a1 + i + 1, a0 + i + 1]))
-        # end caps
-        for e in (0, m - 1):
-            f.append(np.array([[e, m + e, 2 * m + e], [e, 2 * m + e, 3 * m + e]]))
-        tooth_centre = np.array([0.0, 0.5 * (y0 + y1), arc_c[2]])
-        ff = np.concatenate(f)
-        # wind so normals leave the slab: compare with the slab's mid-surface, not the arch centre
-        a, b, c = (p[ff[:, k]] for k in range(3))
-        nrm = np.cross(b - a, c - a)
-        cen = (a + b + c) / 3.0
-        horiz = cen - tooth_centre
-        horiz[:, 1] = 0.0
-        rad = np.linalg.norm(horiz, axis=1, keepdims=True)
-        mid = tooth_centre + horiz / np.maximum(rad, 1e-9) * (radius - 0.275)
-        mid[:, 1] = 0.5 * (y0 + y1)
-        outward = np.einsum("ij,ij->i", nrm, cen - mid) > 0
-        ff[~outward] = ff[~outward][:, [0, 2, 1]]
-        out.append((p, ff))
+        back = radius - 0.55
+        # the front from the biting edge to the root, then the back from the root to the edge
+        rows = [(front + _crown_front(f), bite + f * (root - bite)) for f in s]
+        rows += [(np.full_like(ang, back), root), (np.full_like(ang, back), bite)]
+        out.append(_arch_slab(ang, arc_c, rows))
+        # the gum over the root: its edge where the crown meets it, nearer the biting edge between the teeth
+        line = GUM_LINE if upper else GUM_LINE_LOWER
+        toward = -1.0 if upper else 1.0  # from the root toward the biting edge
+        edge = bite - toward * line + toward * PAPILLA * rounding
+        at = np.clip((edge - bite) / (root - bite), 0.0, 1.0)
+        gum_front = front + _crown_front(at) + GUM_PROUD
+        top = root - toward * 0.02  # just past the slab's root, so no crown shows above it
+        gum_rows = [(gum_front, edge), (gum_front, top), (np.full_like(ang, back + 0.1), top),
+                    (np.full_like(ang, back + 0.1), edge)]
+        gums.append(_arch_slab(ang, arc_c, gum_rows))
 
     tl = np.linspace(0.0, np.pi, 11)[1:-1]
     tlo = np.linspace(0.0, 2.0 * np.pi, 20, endpoint=False)
@@ -157,7 +189,7 @@ def dental(mouth: Array, hw: float, lf: float, front_z: float, lower_top: float 
         tf.append(np.column_stack([trows[k, jj], trows[k + 1, jn2], trows[k, jn2]]))
     tf.append(np.column_stack([trows[-1, jj], np.full(len(tlo), len(tp) - 1), trows[-1, jn2]]))
     out.append((tp, _wind_outward(tp, np.concatenate(tf), tc)))
-    return out
+    return out + gums
 
 
 def mouth_interior(an: Anatomy, skin: Skin) -> Part:
@@ -165,7 +197,7 @@ def mouth_interior(an: Anatomy, skin: Skin) -> Part:
 
     The sack's rim is a copy of the skin's mouth boundary, so an opened jaw shows the cavity, not the inside
     of the head. Its faces look into the cavity (it is seen from inside). Texture: mouth_diffuse.png,
-    left half the cavity (darker to the back), top right teeth, bottom right tongue.
+    left half the cavity (darker to the back), top right teeth over gums, bottom right tongue.
     """
     mx, my, mz = an.mouth
     hw = an.mouth_half_width
@@ -216,7 +248,7 @@ def mouth_interior(an: Anatomy, skin: Skin) -> Part:
 
     # behind the lip line's groove (full lips roll the rim forward, the teeth must not follow into the gap)
     front_z = min(float(rim[:, 2].max()) - 0.35, mz - 1.25)
-    for (p, f), v in zip(dental(an.mouth, hw, lf, front_z), (0.8, 0.8, 0.25), strict=True):
+    for (p, f), v in zip(dental(an.mouth, hw, lf, front_z), (0.85, 0.85, 0.25, 0.6, 0.6), strict=True):
         add(p, f, np.tile([[0.75, v]], (len(p), 1)))
 
     allp = np.vstack(parts_pos)

@@ -22,6 +22,7 @@ SEED = 20240613
 # the skin's base tone and the flush of its redder parts (lips, cheeks, nose, ears share them)
 SKIN_TONE = (0.86, 0.66, 0.55)
 FLUSH = (0.84, 0.49, 0.46)
+GUMS = (0.74, 0.40, 0.40)  # gingiva: a paler, pinker red than the tongue
 
 
 def _gauss(p: Array, centre: tuple[float, float, float] | Array, sigma: float | Array) -> Array:
@@ -257,16 +258,18 @@ def eye_texture(eye_radius: float, size: int = 256) -> Image.Image:
 
 
 def mouth_texture(size: int = 64) -> Image.Image:
-    """Left half: cavity, red at the lips (u 0.05) to near black at the back (u 0.45); right: teeth on top,
-    tongue below."""
+    """Left half: cavity, red at the lips (u 0.05) to near black at the back (u 0.45); right: teeth on top
+    (v above 0.7), gums (v 0.5-0.7), tongue below."""
     g = (np.arange(size) + 0.5) / size
     uu, vv = np.meshgrid(g, 1.0 - g)
     depth = np.clip((uu - 0.05) / 0.4, 0, 1)
     col = np.empty((size, size, 3))
     col[...] = np.array([0.45, 0.16, 0.16]) * (1.0 - 0.8 * depth[..., None])
-    teeth = (uu > 0.5) & (vv > 0.5)
+    teeth = (uu > 0.5) & (vv > 0.7)
+    gums = (uu > 0.5) & (vv > 0.5) & (vv <= 0.7)
     tongue = (uu > 0.5) & (vv <= 0.5)
     col[teeth] = (0.9, 0.87, 0.78)
+    col[gums] = GUMS
     col[tongue] = (0.68, 0.33, 0.33)
     return _rgb(col)
 

@@ -171,7 +171,7 @@ def rig_head(obj_path: Path, up: str | None, front: str | None, units: str | Non
             parts.draw += teeth.OBJECTS
             parts.jaw_rigid += teeth.OBJECTS
             parts.inside += teeth.OBJECTS  # (each piece's material has its object's name)
-    added = "" if mouth is None else " (teeth and tongue added" + (
+    added = "" if mouth is None else " (teeth, gums and tongue added" + (
         f", {mouth.shift:.2f} cm further back to clear the lips)" if mouth.shift > 0.005 else ")")
     progress(f"skin {', '.join(parts.skin)}; eyes {', '.join(sum(parts.eyes.values(), [])) or 'none'}; "
              f"lids also {', '.join(p for p in parts.lids if p not in parts.skin) or '-'}; "

@@ -1,7 +1,7 @@
-"""Teeth and a tongue for a head that has none: the generated head's (``game.head.parts.dental``), placed by the
+"""Teeth, gums and a tongue for a head that has none: the generated head's (``game.head.parts.dental``), placed by the
 head's own mouth landmarks and kept behind its lips, written as an OBJ beside the scene, which draws it through
-``mesh.extra``. ``lips_part`` turns the lower row and the tongue with the jaw (its ``rigid`` objects); the upper
-row stays with the skull."""
+``mesh.extra``. ``lips_part`` turns the lower row, its gum and the tongue with the jaw (its ``rigid`` objects); the
+upper row and gum stay with the skull."""
 
 from __future__ import annotations
 
@@ -14,12 +14,14 @@ from scipy import ndimage
 
 from engine.core.yamlio import atomic_write_bytes
 from game.head.parts import dental
+from game.head.texture import GUMS
 from game.rig.heightmap import HeightMap
 
-OBJECTS = ("mimika_teeth", "mimika_tongue")  # named so data/dataset.yaml's classes can tell them apart
-# the generated head's colours where its teeth and tongue sample data/head/mouth_diffuse.png, and its dull sheen
-# (a brighter highlight made the rows look like metal in the mouth's shadow)
-MATERIALS = {"mimika_teeth": (0.902, 0.871, 0.780), "mimika_tongue": (0.678, 0.329, 0.329)}
+OBJECTS = ("mimika_teeth", "mimika_gums", "mimika_tongue")  # named so data/dataset.yaml's classes tell them apart
+# the generated head's colours where its teeth, gums and tongue sample data/head/mouth_diffuse.png, and its dull
+# sheen (a brighter highlight made the rows look like metal in the mouth's shadow)
+MATERIALS = {"mimika_teeth": (0.902, 0.871, 0.780), "mimika_gums": GUMS, "mimika_tongue": (0.678, 0.329, 0.329)}
+PIECES = (OBJECTS[0], OBJECTS[0], OBJECTS[2], OBJECTS[1], OBJECTS[1])  # game.head.parts.dental's, in its order
 DEPTH = 1.25  # template cm from the lip line to the teeth's front, as on the generated head
 CLEARANCE = 0.3  # template cm the teeth keep behind the skin's frontmost surface (the lips, the chin's fold)
 MAX_SHIFT = 1.5  # template cm: a head that needs the teeth pushed further back has no room for them
@@ -44,7 +46,7 @@ class Mouth:
 
 
 def place(marks: dict[str, Any], frame: np.ndarray, scale: float, view: HeightMap, origin: np.ndarray) -> Mouth | None:
-    """The teeth and tongue for a head whose landmarks are ``marks`` (OBJ coordinates); ``view`` is its front
+    """The teeth, gums and tongue for a head whose landmarks are ``marks`` (OBJ coordinates); ``view`` is its front
     height map in template cm about ``origin`` (frame coordinates, as ``locate.front_view`` makes it). None
     where they would have to sit more than ``MAX_SHIFT`` behind the lip line to clear the skin."""
 
@@ -65,7 +67,7 @@ def place(marks: dict[str, Any], frame: np.ndarray, scale: float, view: HeightMa
     if shift > MAX_SHIFT:
         return None
     pieces = []
-    for (p, f), material in zip(local, (OBJECTS[0], OBJECTS[0], OBJECTS[1]), strict=True):
+    for (p, f), material in zip(local, PIECES, strict=True):
         moved = p - np.array([0.0, 0.0, shift])
         pieces.append(((moved * scale + origin) @ frame, f, material))  # frame rows are orthonormal
     return Mouth(pieces, shift)
@@ -77,7 +79,7 @@ def write(mouth: Mouth, obj_path: Path, source: str) -> list[Path]:
     mtl = [f"# Materials of {obj_path.name}, written by `mimika rig`"]
     for name, colour in MATERIALS.items():
         mtl += [f"newmtl {name}", "Kd " + " ".join(f"{c:.3f}" for c in colour), "Ks 0.05 0.05 0.05", "Ns 10"]
-    lines = [f"# Teeth and a tongue for {source}, written by `mimika rig` (docs/rigging.md): the head has none.",
+    lines = [f"# Teeth, gums and a tongue for {source}, written by `mimika rig` (docs/rigging.md): the head has none.",
              f"mtllib {mtl_path.name}"]
     base = 1
     for positions, faces, material in mouth.pieces:  # each piece's object and material share a name

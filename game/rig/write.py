@@ -154,7 +154,7 @@ def scene_text(rig: Rig, scene_path: Path, landmarks_path: Path, facs_path: Path
         "# landmark plus an offset in the OBJ's units; `mimika rig --landmarks` rewrites this file from landmarks.",
         "mesh:",
         f"  obj: {rel(rig.obj)}",
-        *([f"  extra: [{rel(mouth_path(scene_path))}]  # teeth and tongue: the head has none"] if rig.mouth else []),
+        *([f"  extra: [{rel(mouth_path(scene_path))}]  # teeth, gums, tongue: the head has none"] if rig.mouth else []),
         f"  up: {rig.up}",
         f"  front: {rig.front}",
         *([f"  units: {rig.units}"] if rig.units else []),
