@@ -156,7 +156,9 @@ the artist's 0.648 -> 0.685.
 The rig then gave the heads without teeth the generated head's (game/rig/teeth.py): Lee Perry-Smith's anger 0.42 ->
 0.56, its surprise 0.64 -> 0.50, the MakeHuman auto rig's anger 0.33 -> 0.24 and surprise 0.85 -> 0.83 (the
 classifier takes a toothless black mouth for surprise); with the lower row's edge on the lip line, as on the
-generated head, an opened jaw bared a grey band of lower teeth and Lee Perry-Smith's surprise read 0.39.
+generated head, an opened jaw bared a grey band of lower teeth and Lee Perry-Smith's surprise read 0.39. Crowns
+convex from the biting edge to the gum, under gums, and the lower lids calibrated by their angle (docs/rigging.md,
+step 7) left the table within its noise: the MakeHuman auto rig's anger 0.66 -> 0.61, the scan's 0.52 -> 0.55.
 
 The Lee Perry-Smith scan has its eyes closed and its own neutral shading in the texture, which moves no muscle can
 change. The auto-rigged heads' cameras frame the face closer than the hand scenes' (the rig aims them at the face),
