@@ -22,7 +22,8 @@ SEED = 20240613
 # the skin's base tone and the flush of its redder parts (lips, cheeks, nose, ears share them)
 SKIN_TONE = (0.86, 0.66, 0.55)
 FLUSH = (0.84, 0.49, 0.46)
-GUMS = (0.74, 0.40, 0.40)  # gingiva: a paler, pinker red than the tongue
+# the mouth texture's teeth, gums (gingiva: a paler, pinker red than the tongue) and tongue
+TEETH, GUMS, TONGUE = (0.9, 0.87, 0.78), (0.74, 0.40, 0.40), (0.68, 0.33, 0.33)
 
 
 def _gauss(p: Array, centre: tuple[float, float, float] | Array, sigma: float | Array) -> Array:
@@ -30,8 +31,17 @@ def _gauss(p: Array, centre: tuple[float, float, float] | Array, sigma: float | 
     return np.exp(-0.5 * np.einsum("...j,...j->...", d, d))
 
 
+def _bytes(col: Array) -> Array:
+    return np.clip(np.asarray(col) * 255.0 + 0.5, 0, 255).astype(np.uint8)
+
+
+def texel(col: tuple[float, float, float]) -> tuple[float, ...]:
+    """A colour as a texture made here stores it (8 bits a channel)."""
+    return tuple(float(c) / 255.0 for c in _bytes(col))
+
+
 def _rgb(col: Array) -> Image.Image:
-    return Image.fromarray(np.clip(col * 255.0 + 0.5, 0, 255).astype(np.uint8), "RGB")
+    return Image.fromarray(_bytes(col), "RGB")
 
 
 def _normal_map(h: Array, strength: float = 0.35) -> Image.Image:
@@ -268,9 +278,9 @@ def mouth_texture(size: int = 64) -> Image.Image:
     teeth = (uu > 0.5) & (vv > 0.7)
     gums = (uu > 0.5) & (vv > 0.5) & (vv <= 0.7)
     tongue = (uu > 0.5) & (vv <= 0.5)
-    col[teeth] = (0.9, 0.87, 0.78)
+    col[teeth] = TEETH
     col[gums] = GUMS
-    col[tongue] = (0.68, 0.33, 0.33)
+    col[tongue] = TONGUE
     return _rgb(col)
 
 

@@ -14,13 +14,13 @@ from scipy import ndimage
 
 from engine.core.yamlio import atomic_write_bytes
 from game.head.parts import dental
-from game.head.texture import GUMS
+from game.head.texture import GUMS, TEETH, TONGUE, texel
 from game.rig.heightmap import HeightMap
 
 OBJECTS = ("mimika_teeth", "mimika_gums", "mimika_tongue")  # named so data/dataset.yaml's classes tell them apart
 # the generated head's colours where its teeth, gums and tongue sample data/head/mouth_diffuse.png, and its dull
 # sheen (a brighter highlight made the rows look like metal in the mouth's shadow)
-MATERIALS = {"mimika_teeth": (0.902, 0.871, 0.780), "mimika_gums": GUMS, "mimika_tongue": (0.678, 0.329, 0.329)}
+MATERIALS = {name: texel(colour) for name, colour in zip(OBJECTS, (TEETH, GUMS, TONGUE), strict=True)}
 PIECES = (OBJECTS[0], OBJECTS[0], OBJECTS[2], OBJECTS[1], OBJECTS[1])  # game.head.parts.dental's, in its order
 DEPTH = 1.25  # template cm from the lip line to the teeth's front, as on the generated head
 CLEARANCE = 0.3  # template cm the teeth keep behind the skin's frontmost surface (the lips, the chin's fold)
@@ -39,7 +39,7 @@ LOWER_TOP = 0.35
 
 @dataclass
 class Mouth:
-    """Teeth rows and tongue in the OBJ's coordinates: (positions, faces, object and material name) per piece."""
+    """Teeth rows, gums and tongue in the OBJ's coordinates: (positions, faces, object and material name) per piece."""
 
     pieces: list[tuple[np.ndarray, np.ndarray, str]]
     shift: float  # template cm the pieces were pushed back to clear the skin
